@@ -12,6 +12,8 @@ add_executable(unitTests
   unit/neighbourListTest.C
   unit/surfaceTensionTest.C
   unit/auxiliaryCellTest.C
+  unit/waveMakerTest.C
+  unit/functionObjectsTest.C
 )
 target_link_libraries(unitTests PRIVATE mpsCore mpsPressure GTest::gtest)
 target_compile_definitions(unitTests PRIVATE MPS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")

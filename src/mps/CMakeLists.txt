@@ -11,6 +11,13 @@ add_library(mpsCore
   freeSurface/auxiliaryCell/auxiliaryCellCriterion.C
   surfaceTension/surfaceTension.C
   boundary/collision/collision.C
+  boundary/waveMaker/waveTheory.C
+  boundary/waveMaker/waveMaker.C
+  boundary/dampingZone/dampingZone.C
+  functionObjects/functionObject.C
+  functionObjects/overtopping.C
+  functionObjects/waveGauges.C
+  functionObjects/pressureProbes.C
   pressure/poissonSystem.C
   boundary/particleGenerator/particleGenerator.C
   io/dictionary.C

@@ -97,7 +97,7 @@ TEST(timeDirectories, writtenAtomicallyAndListedInOrder)
     for (const double t : {0.0, 0.1, 0.05})
     {
         info.time = t;
-        writeTimeDirectory(dir, timeName(t, 6), p, info, timeState{t, 10, 1e-3});
+        writeTimeDirectory(dir, timeName(t, 6), p, info, timeState{t, 10, 1e-3, {}});
     }
     writeTimeSeries(dir);
     const auto times = listTimeDirectories(dir);

@@ -85,6 +85,29 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
                   << " s (Brackbill et al. 1992); set adjustTimeStep: true or a smaller deltaT\n";
     }
 
+    // Waves: only in cases that have constant/waveProperties.
+    if (std::filesystem::exists(caseDir_ / "constant/waveProperties"))
+    {
+        const dictionary waves = dictionary::read(caseDir_, "constant/waveProperties");
+        waveMaker_ = waveMaker::New(waves, caseDir_, particles_, time_, props_.g.norm());
+        dampingZone_ = dampingZone::New(waves);
+        waves.checkUnknownKeys();
+        if (waveMaker_) waveMaker_->move(particles_, time_);
+    }
+
+    // Function objects, continuing their history on a restart.
+    functionObjects_ = functionObject::New(dictionary::read(caseDir_, "system/controlDict"),
+                                           {caseDir_, start->name, disc_.l0, disc_.reGradient});
+    if (!functionObjects_.empty() && std::filesystem::exists(caseDir_ / start->name / "uniform/functionObjects"))
+    {
+        const dictionary history = dictionary::read(caseDir_, start->name + "/uniform/functionObjects");
+        for (auto& f : functionObjects_)
+        {
+            if (history.found(f->name())) f->restoreState(history.subDict(f->name()));
+        }
+    }
+    for (auto& f : functionObjects_) f->execute(particles_, time_, 0.0);
+
     pressureSolver_ = std::make_unique<pressure::pressureSolver>(dictionary::read(caseDir_, "system/mpsSolution"));
 
     std::cout << "l0 = " << disc_.l0 << " m; radii [l0]: numberDensity " << disc_.reNumberDensity / disc_.l0
@@ -96,6 +119,15 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
               << (surfaceLayerOutput_ ? "; surface layer by auxiliaryCell8, d_sc = " : "")
               << (surfaceLayerOutput_ ? std::to_string(auxiliaryCells_->cellSize() / disc_.l0) + " l0" : std::string())
               << (sprayOutput_ ? "; spray by auxiliaryCell24" : "") << "\n"
+              << "Wave maker: " << (waveMaker_ ? waveMaker_->description() : std::string("none")) << "\nDamping zone: "
+              << (dampingZone_
+                      ? "x from " + std::to_string(dampingZone_->start()) + " to " + std::to_string(dampingZone_->end())
+                            + " m, strength " + std::to_string(dampingZone_->strength()) + " 1/s"
+                      : std::string("none"))
+              << "\nFunction objects:";
+    for (const auto& f : functionObjects_)
+        std::cout << " " << f->name() << " (" << f->file().lexically_relative(caseDir_).string() << ")";
+    std::cout << (functionObjects_.empty() ? " none\n" : "\n")
               << "Surface tension: " << (surfaceTension_ ? surfaceTension_->description() : std::string("none")) << "\n"
               << "Pressure solver: " << pressureSolver_->description() << ", tolerance " << pressureSolver_->tolerance()
               << "\n\n";

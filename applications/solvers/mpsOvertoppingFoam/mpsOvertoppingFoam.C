@@ -110,6 +110,7 @@ int mpsSolver::run()
             return 2;
         }
 
+        for (auto& f : functionObjects_) f->execute(particles_, time_, deltaT_);
         rereadControlDict();
         const bool atEnd = time_ >= control_.endTime - endEps;
         const bool writeNow = control_.stopAt == timeControl::stopAtType::writeNow;

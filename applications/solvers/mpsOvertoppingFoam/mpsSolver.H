@@ -18,10 +18,13 @@ Description
 #pragma once
 
 #include "boundary/collision/collision.H"
+#include "boundary/dampingZone/dampingZone.H"
+#include "boundary/waveMaker/waveMaker.H"
 #include "core/phaseTimers.H"
 #include "core/physicalProperties.H"
 #include "freeSurface/auxiliaryCell/auxiliaryCellCriterion.H"
 #include "freeSurface/numberDensity/numberDensityCriterion.H"
+#include "functionObjects/functionObject.H"
 #include "io/timeDirectories.H"
 #include "kernel/discretisation.H"
 #include "neighbour/neighbourList.H"
@@ -65,6 +68,8 @@ private:
     void writeFields();
     void rereadControlDict();
     void writeLastGoodState();
+    //- YAML of the function objects' history, for uniform/functionObjects
+    std::string functionObjectState() const;
 
     // Case
     std::filesystem::path caseDir_;
@@ -82,6 +87,10 @@ private:
     //- The particles the surface-tension force acts on
     std::vector<std::uint8_t> tensionCarriers_;
     std::unique_ptr<mps::collision> collision_;
+    //- Wave maker and absorption of constant/waveProperties; null when the case has none
+    std::unique_ptr<mps::waveMaker> waveMaker_;
+    std::unique_ptr<mps::dampingZone> dampingZone_;
+    std::vector<std::unique_ptr<mps::functionObject>> functionObjects_;
     mps::pressure::sourceSettings source_;
     std::unique_ptr<mps::pressure::pressureSolver> pressureSolver_;
     //- Skin of the Verlet neighbour list [m]

@@ -22,6 +22,8 @@ void mpsSolver::predictor()
 {
     {
         phaseTimers::scope timer(timers_, phaseTimers::explicitTerms);
+        // The paddle goes where its motion has it at the end of the step, so n* sees it there.
+        if (waveMaker_) waveMaker_->move(particles_, time_);
         // u* = u + dt (nu lap u + g), r* = r + dt u*  (paper eq. 1 without the pressure term)
         std::vector<vector> lapU;
         if (props_.nu > 0.0)
@@ -37,6 +39,8 @@ void mpsSolver::predictor()
                             if (!lapU.empty()) a += props_.nu * lapU[i];
                             if (surfaceTension_) a += particles_.surfaceTension[i];
                             particles_.velocity[i] += dt * a;
+                            if (dampingZone_)
+                                particles_.velocity[i] *= dampingZone_->factor(particles_.position[i].x(), dt);
                             particles_.position[i] += dt * particles_.velocity[i];
                         });
         if (collision_)

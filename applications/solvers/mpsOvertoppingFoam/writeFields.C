@@ -10,7 +10,7 @@ void mpsSolver::writeFields()
     markOutputLayers();
     const std::string name = timeName(time_, control_.timePrecision);
     info_.time = time_;
-    writeTimeDirectory(caseDir_, name, particles_, info_, {time_, index_, unfittedDeltaT_});
+    writeTimeDirectory(caseDir_, name, particles_, info_, {time_, index_, unfittedDeltaT_, functionObjectState()});
     if (writtenTimes_.empty() || writtenTimes_.back() != name) writtenTimes_.push_back(name);
     // purgeWrite keeps the newest N times written by this run, as OpenFOAM.
     while (control_.purgeWrite > 0 && writtenTimes_.size() > std::size_t(control_.purgeWrite))
@@ -35,4 +35,15 @@ void mpsSolver::writeLastGoodState()
     std::swap(index_, lastGoodIndex_);
     std::swap(unfittedDeltaT_, lastGoodDeltaT_);
     lastGoodWritten_ = true;
+}
+
+std::string mpsSolver::functionObjectState() const
+{
+    std::string yaml;
+    for (const auto& f : functionObjects_)
+    {
+        const std::string s = f->state();
+        if (!s.empty()) yaml += f->name() + ":\n  " + s + "\n";
+    }
+    return yaml;
 }

@@ -42,7 +42,7 @@ int main(int argc, char* argv[])
         const particleGenerator generator(caseDir);
         particleFileInfo info;
         const particles p = generator.generate(info);
-        writeTimeDirectory(caseDir, "0", p, info, {0.0, 0, 0.0});
+        writeTimeDirectory(caseDir, "0", p, info, timeState{});
         writeTimeSeries(caseDir);
         std::cout << "mpsParticleGen: l0 = " << info.particleSpacing << " m, " << generator.wallLayers() << " wall and "
                   << generator.dummyLayers() << " dummy layers\n"

@@ -243,6 +243,23 @@ template <class T> T dictionary::get(const std::string& key) const
         }
         return points;
     }
+    else if constexpr (std::is_same_v<T, std::vector<double>>)
+    {
+        if (!n.IsSequence())
+        {
+            fail(key, "keyword '" + key + "': expected a list of numbers, found " + foundText(n));
+        }
+        std::vector<double> values(n.size());
+        for (std::size_t k = 0; k < n.size(); ++k)
+        {
+            if (!convertScalar(n[k], values[k]))
+            {
+                throw inputError(markText(file_->name, n[k].Mark()) + ": keyword '" + key + "', entry "
+                                 + std::to_string(k + 1) + ": expected a number, found " + foundText(n[k]));
+            }
+        }
+        return values;
+    }
     else
     {
         T value{};
@@ -261,6 +278,7 @@ template bool dictionary::get<bool>(const std::string&) const;
 template std::string dictionary::get<std::string>(const std::string&) const;
 template vector dictionary::get<vector>(const std::string&) const;
 template std::vector<vector> dictionary::get<std::vector<vector>>(const std::string&) const;
+template std::vector<double> dictionary::get<std::vector<double>>(const std::string&) const;
 
 std::string dictionary::getChoice(const std::string& key, const std::vector<std::string>& valid,
                                   const std::optional<std::string>& defaultValue) const

@@ -70,6 +70,16 @@ void writeTimeDirectory(const fs::path& caseDir, const std::string& name, const 
             throw std::runtime_error("cannot write " + (tmp / "uniform" / "time").string());
         }
     }
+    if (!state.functionObjects.empty())
+    {
+        std::ofstream out(tmp / "uniform" / "functionObjects");
+        out << "# written by mpsOvertoppingFoam: the history of the function objects, for a restart\n"
+            << state.functionObjects;
+        if (!out)
+        {
+            throw std::runtime_error("cannot write " + (tmp / "uniform" / "functionObjects").string());
+        }
+    }
     const fs::path target = caseDir / name;
     if (fs::exists(target))
     {

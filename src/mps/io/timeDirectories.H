@@ -40,6 +40,8 @@ struct timeState
     scalar value = 0.0;
     long index = 0;
     scalar deltaT = 0.0;
+    //- History of the function objects (YAML, written to uniform/functionObjects when not empty)
+    std::string functionObjects;
 };
 
 //- Write <case>/<name>/ atomically

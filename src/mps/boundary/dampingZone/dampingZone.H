@@ -1,0 +1,55 @@
+/*---------------------------------------------------------------------------*\
+Class
+    mps::dampingZone
+
+Description
+    Absorption at the far end of a flume: between x = start and x = end the
+    fluid velocity is relaxed towards zero,
+
+        du/dt = -strength f(s) u,   f(s) = sin^2(pi s / 2),   s = (x - start)/(end - start),
+
+    integrated implicitly (u <- u / (1 + dt strength f)), so that no strength
+    and no time step can make it unstable. f rises smoothly from 0, so the
+    zone reflects little of an incoming wave; a zone one to two wavelengths
+    long with strength of a few wave frequencies absorbs most of it.
+
+    Usage (constant/waveProperties)
+        dampingZone:
+          start: 5.0        # [m] where damping begins
+          end: 7.0          # [m] where it is full (damping goes on beyond)
+          strength: 10      # [1/s]
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "core/types.H"
+
+#include <memory>
+
+namespace mps
+{
+
+class dictionary;
+
+class dampingZone
+{
+public:
+    dampingZone(scalar start, scalar end, scalar strength) : start_(start), end_(end), strength_(strength) {}
+
+    //- The zone of constant/waveProperties, or null when the case has none
+    static std::unique_ptr<dampingZone> New(const dictionary& waveProperties);
+
+    //- Relative damping rate at x [-], 0 before the zone and 1 at its end and beyond
+    scalar profile(scalar x) const;
+
+    //- What the velocity at x is multiplied by over a step dt
+    scalar factor(scalar x, scalar dt) const { return 1.0 / (1.0 + dt * strength_ * profile(x)); }
+
+    scalar start() const { return start_; }
+    scalar end() const { return end_; }
+    scalar strength() const { return strength_; }
+
+private:
+    scalar start_, end_, strength_;
+};
+
+} // namespace mps

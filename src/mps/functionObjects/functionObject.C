@@ -1,0 +1,86 @@
+#include "functionObjects/functionObject.H"
+
+#include "functionObjects/overtopping.H"
+#include "functionObjects/pressureProbes.H"
+#include "functionObjects/waveGauges.H"
+#include "io/dictionary.H"
+
+#include <cmath>
+#include <iomanip>
+
+namespace mps
+{
+
+functionObject::functionObject(const std::string& name, const dictionary& d) : name_(name)
+{
+    const std::string control = d.getChoice("writeControl", {"timeStep", "runTime", "adjustableRunTime"}, "timeStep");
+    runTimeControl_ = control != "timeStep";
+    if (runTimeControl_)
+    {
+        interval_ = d.getOrDefault<double>("writeInterval", 0.0);
+        if (!(interval_ >= 0.0 && std::isfinite(interval_)))
+            d.fail("writeInterval", "keyword 'writeInterval': expected a time >= 0 [s] (0: every step)");
+    }
+    else
+    {
+        const long steps = d.getOrDefault<long>("writeInterval", 1);
+        if (steps < 1) d.fail("writeInterval", "keyword 'writeInterval': expected a number of steps >= 1");
+        interval_ = scalar(steps);
+    }
+}
+
+std::vector<std::unique_ptr<functionObject>> functionObject::New(const dictionary& controlDict,
+                                                                 const functionObjectContext& context)
+{
+    std::vector<std::unique_ptr<functionObject>> list;
+    const dictionary functions = controlDict.subDictOrEmpty("functions");
+    for (const std::string& name : functions.keys())
+    {
+        const dictionary d = functions.subDict(name);
+        const std::string type = d.getChoice("type", {"overtopping", "waveGauges", "pressureProbes"});
+        if (type == "overtopping")
+            list.push_back(std::make_unique<functionObjects::overtopping>(name, d, context));
+        else if (type == "waveGauges")
+            list.push_back(std::make_unique<functionObjects::waveGauges>(name, d, context));
+        else
+            list.push_back(std::make_unique<functionObjects::pressureProbes>(name, d, context));
+        d.checkUnknownKeys();
+    }
+    return list;
+}
+
+void functionObject::openFile(const functionObjectContext& context, const std::string& fileName,
+                              const std::string& header)
+{
+    const std::filesystem::path dir = context.caseDir / "postProcessing" / name_ / context.startTimeName;
+    std::filesystem::create_directories(dir);
+    path_ = dir / (fileName + ".dat");
+    out_.open(path_);
+    if (!out_) throw std::runtime_error("cannot write " + path_.string());
+    out_ << header;
+    out_ << std::setprecision(10);
+}
+
+bool functionObject::due(scalar time)
+{
+    if (!runTimeControl_) return steps_++ % long(interval_) == 0;
+    if (interval_ <= 0.0 || time >= nextTime_ - 1e-9 * interval_)
+    {
+        if (interval_ > 0.0) nextTime_ = (std::floor(time / interval_ + 1e-9) + 1.0) * interval_;
+        return true;
+    }
+    return false;
+}
+
+void functionObject::execute(const particles& p, scalar time, scalar dt)
+{
+    update(p, time, dt);
+    if (out_.is_open() && due(time))
+    {
+        out_ << time;
+        writeRow(out_, p, time);
+        out_ << "\n" << std::flush;
+    }
+}
+
+} // namespace mps

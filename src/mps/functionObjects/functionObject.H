@@ -1,0 +1,97 @@
+/*---------------------------------------------------------------------------*\
+Class
+    mps::functionObject
+
+Description
+    Something computed from the particles while the solver runs and logged to
+    postProcessing/<name>/<startTime>/<type>.dat, a table with a `#` header
+    naming the columns and their units (OpenFOAM's layout). Entries of the
+    `functions` dictionary of system/controlDict:
+
+        functions:
+          overtopping:                 # the name: postProcessing/overtopping/...
+            type: overtopping          # overtopping | waveGauges | pressureProbes
+            writeControl: timeStep     # timeStep (default) | runTime | adjustableRunTime
+            writeInterval: 1           # steps, or seconds for runTime
+            ...                        # the entries of the type
+
+    A function object sees every step (execute) and writes a row when its
+    write control says so. One whose results depend on the history (the
+    overtopping counter) keeps a state in <time>/uniform/functionObjects, so
+    a restart continues it.
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "core/particles.H"
+
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mps
+{
+
+class dictionary;
+
+//- What a function object may need besides the particles
+struct functionObjectContext
+{
+    std::filesystem::path caseDir;
+    //- Name of the start time directory, where the logs of this run go
+    std::string startTimeName;
+    //- Particle spacing [m]
+    scalar l0 = 0.0;
+    //- Radius of the pressure gradient, for interpolation [m]
+    scalar radius = 0.0;
+};
+
+class functionObject
+{
+public:
+    functionObject(const std::string& name, const dictionary& d);
+    virtual ~functionObject() = default;
+
+    //- The function objects of the `functions` dictionary of system/controlDict (may be empty)
+    static std::vector<std::unique_ptr<functionObject>> New(const dictionary& controlDict,
+                                                            const functionObjectContext& context);
+
+    //- After every time step (and once for the starting state, with dt = 0)
+    void execute(const particles& p, scalar time, scalar dt);
+
+    const std::string& name() const { return name_; }
+
+    //- History a restart needs, as YAML entries of a map (empty when there is none)
+    virtual std::string state() const { return {}; }
+    //- Take the history back from <time>/uniform/functionObjects
+    virtual void restoreState(const dictionary&) {}
+
+    //- Path of the log file
+    const std::filesystem::path& file() const { return path_; }
+
+protected:
+    //- Without write control or file (tests)
+    explicit functionObject(const std::string& name) : name_(name) {}
+
+    //- Open postProcessing/<name>/<startTime>/<fileName>.dat and write the header lines
+    void openFile(const functionObjectContext& context, const std::string& fileName, const std::string& header);
+
+    //- Every step: follow the particles
+    virtual void update(const particles&, scalar /*time*/, scalar /*dt*/) {}
+    //- At write times: the row after the time column, starting with a separator
+    virtual void writeRow(std::ostream& os, const particles& p, scalar time) = 0;
+
+private:
+    bool due(scalar time);
+
+    std::string name_;
+    bool runTimeControl_ = false;
+    scalar interval_ = 1.0;
+    long steps_ = 0;
+    scalar nextTime_ = 0.0;
+    std::filesystem::path path_;
+    std::ofstream out_;
+};
+
+} // namespace mps

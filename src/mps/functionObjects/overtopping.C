@@ -1,0 +1,104 @@
+#include "functionObjects/overtopping.H"
+
+#include "io/dictionary.H"
+
+#include <sstream>
+#include <yaml-cpp/yaml.h>
+
+namespace mps::functionObjects
+{
+
+overtopping::overtopping(const std::string& name, const dictionary& d, const functionObjectContext& context)
+    : functionObject(name, d), crest_(d.get<vector>("crest")),
+      sign_(d.getChoice("landward", {"right", "left"}, "right") == "right" ? 1 : -1),
+      particleVolume_(context.l0 * context.l0)
+{
+    std::ostringstream header;
+    header << "# Overtopping over the crest at (" << crest_.x() << " " << crest_.y() << ") m towards "
+           << (sign_ > 0 ? "+x" : "-x") << "; volume per unit width, l0^2 = " << particleVolume_
+           << " m^2 per particle\n"
+           << "# Time [s]\trate [m^2/s]\tvolume [m^2]\tparticles [-]\n";
+    openFile(context, "overtopping", header.str());
+}
+
+overtopping::overtopping(const vector& crest, int landwardSign, scalar l0)
+    : functionObject("overtopping"), crest_(crest), sign_(landwardSign), particleVolume_(l0 * l0)
+{
+}
+
+void overtopping::reserve(std::int64_t id)
+{
+    if (std::size_t(id) >= wasLandward_.size())
+    {
+        wasLandward_.resize(std::size_t(id) + 1, 0);
+        isCounted_.resize(std::size_t(id) + 1, 0);
+    }
+}
+
+void overtopping::update(const particles& p, scalar, scalar)
+{
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (p.type[i] != particleType::fluid) continue;
+        const std::int64_t id = p.id[i];
+        reserve(id);
+        const bool now = landward(p.position[i]);
+        // The first call only records where everything is: water already landward is not overtopping.
+        if (started_ && now && !wasLandward_[id] && !isCounted_[id] && p.position[i].y() > crest_.y())
+        {
+            isCounted_[id] = 1;
+            ++counted_;
+        }
+        wasLandward_[id] = now;
+    }
+    started_ = true;
+}
+
+void overtopping::writeRow(std::ostream& os, const particles&, scalar time)
+{
+    const scalar span = time - lastRowTime_;
+    const scalar rate = hasLastRow_ && span > 0.0 ? scalar(counted_ - countedAtLastRow_) * particleVolume_ / span : 0.0;
+    os << "\t" << rate << "\t" << volume() << "\t" << counted_;
+    countedAtLastRow_ = counted_;
+    lastRowTime_ = time;
+    hasLastRow_ = true;
+}
+
+std::string overtopping::state() const
+{
+    std::ostringstream s;
+    s << "counted: [";
+    bool first = true;
+    for (std::size_t id = 0; id < isCounted_.size(); ++id)
+    {
+        if (!isCounted_[id]) continue;
+        s << (first ? "" : ", ") << id;
+        first = false;
+    }
+    s << "]";
+    return s.str();
+}
+
+void overtopping::restoreState(const dictionary& d)
+{
+    const YAML::Node ids = d.node()["counted"];
+    if (!ids || !ids.IsSequence()) d.fail("expected `counted: [particle ids]`");
+    for (std::size_t k = 0; k < ids.size(); ++k)
+    {
+        std::int64_t id = -1;
+        try
+        {
+            id = ids[k].as<std::int64_t>();
+        }
+        catch (const YAML::Exception&)
+        {
+        }
+        if (id < 0) d.fail("counted: entry " + std::to_string(k + 1) + " is not a particle id");
+        reserve(id);
+        if (!isCounted_[id]) ++counted_;
+        isCounted_[id] = 1;
+    }
+    countedAtLastRow_ = counted_;
+}
+
+} // namespace mps::functionObjects

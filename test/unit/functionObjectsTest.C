@@ -1,0 +1,132 @@
+// Function objects on synthetic particle motions: overtopping volume exact, splash-back counted once,
+// restart history; wave gauge height; pressure probes.
+#include "functionObjects/overtopping.H"
+#include "functionObjects/pressureProbes.H"
+#include "functionObjects/waveGauges.H"
+#include "io/dictionary.H"
+#include "testLattice.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+using namespace mps;
+
+namespace
+{
+constexpr double l0 = 0.01;
+}
+
+// Ten particles jump the crest at x = 1, y = 0.3; two pass below the crest (through a leak), one
+// crosses, falls back and crosses again: 11 particles, 11 l0^2.
+TEST(overtopping, countsEachCrossingParticleOnce)
+{
+    functionObjects::overtopping counter(vector(1.0, 0.3), +1, l0);
+    particles p;
+    for (int k = 0; k < 10; ++k) p.append(vector(0.99, 0.31 + 0.01 * k), particleType::fluid, k, 0);
+    p.append(vector(0.99, 0.1), particleType::fluid, 10, 0);  // below the crest
+    p.append(vector(0.99, 0.35), particleType::fluid, 11, 0); // splashes back
+    p.append(vector(0.99, 0.40), particleType::wall, 12, 0);  // not water
+    p.append(vector(1.20, 0.20), particleType::fluid, 13, 0); // landward from the start
+    counter.update(p, 0.0, 0.0);
+    EXPECT_EQ(counter.counted(), 0);
+
+    for (auto& x : p.position) x.x() += 0.02; // everything moves landward
+    counter.update(p, 0.1, 0.1);
+    EXPECT_EQ(counter.counted(), 11); // 10 + the splasher; not the leak, the wall or particle 13
+    p.position[11].x() = 0.9;         // splash back seaward...
+    counter.update(p, 0.2, 0.1);
+    p.position[11].x() = 1.05; // ...and over again
+    counter.update(p, 0.3, 0.1);
+    EXPECT_EQ(counter.counted(), 11);
+    EXPECT_DOUBLE_EQ(counter.volume(), 11 * l0 * l0);
+
+    // Reordering the particles changes nothing: identity is the id.
+    std::reverse(p.position.begin(), p.position.end());
+    std::reverse(p.id.begin(), p.id.end());
+    std::reverse(p.type.begin(), p.type.end());
+    counter.update(p, 0.4, 0.1);
+    EXPECT_EQ(counter.counted(), 11);
+}
+
+TEST(overtopping, restartKeepsTheHistory)
+{
+    functionObjects::overtopping first(vector(1.0, 0.3), +1, l0);
+    particles p;
+    p.append(vector(0.99, 0.35), particleType::fluid, 0, 0);
+    p.append(vector(0.98, 0.35), particleType::fluid, 1, 0);
+    first.update(p, 0.0, 0.0);
+    p.position[0].x() = 1.01;
+    first.update(p, 0.1, 0.1);
+    ASSERT_EQ(first.counted(), 1);
+    const std::string state = first.state();
+
+    functionObjects::overtopping second(vector(1.0, 0.3), +1, l0);
+    second.restoreState(dictionary::parse(state, "functionObjects"));
+    EXPECT_EQ(second.counted(), 1);
+    second.update(p, 0.1, 0.0);
+    p.position[0].x() = 0.9; // back seaward, then over again: already counted
+    second.update(p, 0.2, 0.1);
+    p.position[0].x() = 1.02;
+    p.position[1].x() = 1.02;
+    second.update(p, 0.3, 0.1);
+    EXPECT_EQ(second.counted(), 2);
+}
+
+TEST(overtopping, logFileHasHeaderAndRows)
+{
+    const auto dir = std::filesystem::temp_directory_path() / "mpsFunctionObjectsTest.log";
+    std::filesystem::remove_all(dir);
+    const auto controlDict = dictionary::parse("functions:\n  over: {type: overtopping, crest: [1.0, 0.3]}\n"
+                                               "  gauges: {type: waveGauges, x: [0.5], writeControl: runTime,"
+                                               " writeInterval: 0.1}\n",
+                                               "controlDict");
+    auto objects = functionObject::New(controlDict, {dir, "0", l0, 2.1 * l0});
+    ASSERT_EQ(objects.size(), 2u);
+    particles p = test::squareLattice(5, 5, l0);
+    for (auto& x : p.position) x += vector(0.975, 0.31); // columns at x = 0.975 ... 1.015
+    for (int step = 0; step <= 4; ++step)
+    {
+        for (auto& f : objects) f->execute(p, 0.05 * step, step ? 0.05 : 0.0);
+        for (auto& x : p.position) x.x() += 0.005;
+    }
+    std::ifstream in(dir / "postProcessing/over/0/overtopping.dat");
+    ASSERT_TRUE(in);
+    std::string line, last;
+    int header = 0, rows = 0;
+    while (std::getline(in, line))
+    {
+        (line[0] == '#' ? header : rows)++;
+        last = line;
+    }
+    EXPECT_EQ(header, 2);
+    EXPECT_EQ(rows, 5);
+    // The columns moved 0.02 landward: those at 0.985 and 0.995 crossed, 10 particles.
+    double t, rate, volume, count;
+    std::istringstream(last) >> t >> rate >> volume >> count;
+    EXPECT_EQ(count, 10);
+    EXPECT_NEAR(volume, 10 * l0 * l0, 1e-15);
+    EXPECT_TRUE(std::filesystem::exists(dir / "postProcessing/gauges/0/surfaceHeight.dat"));
+}
+
+// A 10 x 20 block with a detached drop above it: the gauge sees the top of the block.
+TEST(waveGauges, surfaceHeightIgnoresDetachedSpray)
+{
+    particles p = test::squareLattice(10, 20, l0);
+    p.append(vector(0.05, 0.40), particleType::fluid, 1000, 0);
+    EXPECT_NEAR(functionObjects::waveGauges::surfaceHeight(p, 0.05, l0), 0.19 + 0.5 * l0, 1e-12);
+    EXPECT_TRUE(std::isnan(functionObjects::waveGauges::surfaceHeight(p, 0.5, l0)));
+}
+
+TEST(pressureProbes, interpolatesALinearField)
+{
+    particles p = test::squareLattice(20, 20, l0);
+    for (std::size_t i = 0; i < p.size(); ++i) p.pressure[i] = 5.0;
+    EXPECT_NEAR(functionObjects::pressureProbes::sample(p, vector(0.1, 0.1), 2.1 * l0), 5.0, 1e-12);
+    // Symmetric neighbourhood of a linear field: the mean is the value at the centre.
+    for (std::size_t i = 0; i < p.size(); ++i) p.pressure[i] = 1000.0 * (0.2 - p.position[i].y());
+    EXPECT_NEAR(functionObjects::pressureProbes::sample(p, vector(0.105, 0.105), 2.1 * l0), 1000.0 * 0.095, 1e-9);
+    EXPECT_TRUE(std::isnan(functionObjects::pressureProbes::sample(p, vector(5, 5), 2.1 * l0)));
+}
