@@ -22,7 +22,7 @@ include(GoogleTest)
 gtest_discover_tests(unitTests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Regression: the tutorials run as a user runs them (copied, Allrun), then checked.
-foreach(checker damBreakFront hydrostaticPressure compareStates droplet surfaceLayers surfaceDepth)
+foreach(checker damBreakFront hydrostaticPressure compareStates droplet surfaceLayers surfaceDepth waveHeight)
   add_executable(${checker} regression/${checker}.C)
   target_link_libraries(${checker} PRIVATE mpsCore)
   set_target_properties(${checker} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

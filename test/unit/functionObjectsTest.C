@@ -111,12 +111,15 @@ TEST(overtopping, logFileHasHeaderAndRows)
     EXPECT_TRUE(std::filesystem::exists(dir / "postProcessing/gauges/0/surfaceHeight.dat"));
 }
 
-// A 10 x 20 block with a detached drop above it: the gauge sees the top of the block.
-TEST(waveGauges, surfaceHeightIgnoresDetachedSpray)
+// A 10 x 20 block on a bed at y = -l0/2: the gauge reads its top, wherever it stands between particles.
+TEST(waveGauges, surfaceHeightIsTheWaterColumn)
 {
     particles p = test::squareLattice(10, 20, l0);
-    p.append(vector(0.05, 0.40), particleType::fluid, 1000, 0);
-    EXPECT_NEAR(functionObjects::waveGauges::surfaceHeight(p, 0.05, l0), 0.19 + 0.5 * l0, 1e-12);
+    for (const double x : {0.03, 0.045, 0.05, 0.061})
+        EXPECT_NEAR(functionObjects::waveGauges::surfaceHeight(p, x, l0), 0.195, 1e-12) << "x = " << x;
+    // One particle a spacing above the surface raises it by a fraction of a spacing, not by l0.
+    p.append(vector(0.05, 0.20), particleType::fluid, 1000, 0);
+    EXPECT_NEAR(functionObjects::waveGauges::surfaceHeight(p, 0.05, l0), 0.195 + 0.5 * l0, 1e-12);
     EXPECT_TRUE(std::isnan(functionObjects::waveGauges::surfaceHeight(p, 0.5, l0)));
 }
 

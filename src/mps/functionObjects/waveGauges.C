@@ -15,7 +15,7 @@ waveGauges::waveGauges(const std::string& name, const dictionary& d, const funct
 {
     if (x_.empty()) d.fail("x", "keyword 'x': expected at least one gauge position [m]");
     std::ostringstream header;
-    header << "# Free-surface height y [m] at the gauges (top of the water column within l0 of x, plus l0/2)\n"
+    header << "# Free-surface height y [m] at the gauges (volume of water over the bed within 2 l0 of x)\n"
            << "# Time [s]";
     for (const double x : x_) header << "\ty(x = " << x << " m) [m]";
     header << "\n";
@@ -24,16 +24,18 @@ waveGauges::waveGauges(const std::string& name, const dictionary& d, const funct
 
 scalar waveGauges::surfaceHeight(const particles& p, scalar x, scalar l0)
 {
-    std::vector<scalar> ys;
+    const scalar halfWidth = 2.0 * l0;
+    scalar volume = 0.0, lowest = std::numeric_limits<scalar>::max();
     for (std::size_t i = 0; i < p.size(); ++i)
     {
-        if (p.type[i] == particleType::fluid && std::abs(p.position[i].x() - x) <= l0) ys.push_back(p.position[i].y());
+        if (p.type[i] != particleType::fluid) continue;
+        const scalar d = std::abs(p.position[i].x() - x);
+        if (d >= halfWidth) continue;
+        volume += l0 * l0 * (1.0 - d / halfWidth) / halfWidth;
+        lowest = std::min(lowest, p.position[i].y());
     }
-    if (ys.empty()) return std::numeric_limits<scalar>::quiet_NaN();
-    std::sort(ys.begin(), ys.end());
-    std::size_t top = 0;
-    while (top + 1 < ys.size() && ys[top + 1] - ys[top] <= 2.0 * l0) ++top;
-    return ys[top] + 0.5 * l0;
+    if (volume == 0.0) return std::numeric_limits<scalar>::quiet_NaN();
+    return lowest - 0.5 * l0 + volume;
 }
 
 void waveGauges::writeRow(std::ostream& os, const particles& p, scalar)

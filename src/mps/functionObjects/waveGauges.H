@@ -3,12 +3,18 @@ Class
     mps::functionObjects::waveGauges
 
 Description
-    Free-surface height at given x positions, like a row of resistance gauges.
-    At each gauge the fluid particles within l0 of the vertical line are
-    taken from the lowest upwards while no vertical gap exceeds 2 l0, so
-    detached spray above the water does not count; the surface is the top
-    of that column plus l0/2 (a particle's half spacing). Where no water is
-    at a gauge the column is NaN.
+    Free-surface height at given x positions, like a row of resistance gauges,
+    from the volume of water over the bed (as OpenFOAM's interfaceHeight
+    integrates the phase fraction along a line): each fluid particle carries
+    l0^2 per unit width, spread over x by a hat kernel of half-width 2 l0, so
+
+        y_s = y_bed + sum_i l0^2 K(x_i - x),   K(d) = (1 - |d|/(2 l0)) / (2 l0),
+
+    with y_bed half a spacing below the lowest fluid particle within 2 l0.
+    Unlike the highest particle, this does not jump when a single surface
+    particle rises a spacing, which standard MPS does all the time. Air
+    trapped under a breaking wave lowers it, drops above raise it. NaN where
+    no water is at the gauge.
 
     Columns: Time [s], then the surface height y [m] at each gauge.
 

@@ -1,0 +1,135 @@
+// Regular waves at a gauge against their target: wave height and period by zero up-crossing.
+//
+//     waveHeight CASE GAUGE_X START END H T [maxHeightError=0.10] [maxPeriodError=0.02]
+//
+// Reads postProcessing/<name>/0/surfaceHeight.dat of the first waveGauges function object that has
+// a gauge at x = GAUGE_X. Over [START, END] s the mean level is subtracted; a wave runs from one up-crossing
+// to the next, with a hysteresis of H/10 so that particle-scale jitter makes no crossings. Its height
+// is its crest minus its trough; the period is the mean spacing of the up-crossings. Exits 1 when
+// the mean height is off H by more than maxHeightError, or the period off T by more than maxPeriodError.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+int main(int argc, char* argv[])
+try
+{
+    if (argc < 7)
+    {
+        std::cerr << "Usage: waveHeight CASE GAUGE_X START END H T [maxHeightError=0.10] [maxPeriodError=0.02]\n";
+        return 2;
+    }
+    const fs::path caseDir = argv[1];
+    const double gaugeX = std::stod(argv[2]), start = std::stod(argv[3]), end = std::stod(argv[4]);
+    const double targetH = std::stod(argv[5]), targetT = std::stod(argv[6]);
+    const double maxHeightError = argc > 7 ? std::stod(argv[7]) : 0.10;
+    const double maxPeriodError = argc > 8 ? std::stod(argv[8]) : 0.02;
+
+    // Find the gauge column in a surfaceHeight.dat: the header names "y(x = X m) [m]".
+    std::vector<double> t, eta;
+    bool found = false;
+    for (const auto& dir : fs::directory_iterator(caseDir / "postProcessing"))
+    {
+        const fs::path file = dir.path() / "0" / "surfaceHeight.dat";
+        if (!fs::exists(file)) continue;
+        std::ifstream in(file);
+        std::string line;
+        int column = -1;
+        while (std::getline(in, line))
+        {
+            if (line.rfind("# Time", 0) == 0)
+            {
+                std::istringstream h(line.substr(2));
+                std::string cell;
+                for (int c = 0; std::getline(h, cell, '\t'); ++c)
+                {
+                    const auto p = cell.find("x = ");
+                    if (p != std::string::npos && std::abs(std::stod(cell.substr(p + 4)) - gaugeX) < 1e-9) column = c;
+                }
+                continue;
+            }
+            if (line.empty() || line[0] == '#' || column < 0) continue;
+            std::istringstream row(line);
+            std::vector<double> v;
+            for (std::string cell; row >> cell;) v.push_back(std::stod(cell));
+            if (int(v.size()) > column && v[0] >= start && v[0] <= end)
+            {
+                t.push_back(v[0]);
+                eta.push_back(v[column]);
+            }
+        }
+        if (column >= 0)
+        {
+            found = true;
+            std::cout << "gauge x = " << gaugeX << " m in " << file.string() << ", " << t.size() << " samples in ["
+                      << start << ", " << end << "] s\n";
+            break;
+        }
+    }
+    if (!found || t.size() < 10)
+    {
+        std::cerr << "waveHeight: no gauge at x = " << gaugeX << " with samples in the window\n";
+        return 2;
+    }
+    double mean = 0.0;
+    for (double& e : eta)
+    {
+        if (!std::isfinite(e))
+        {
+            std::cerr << "waveHeight: the gauge was dry in the window\n";
+            return 1;
+        }
+        mean += e / eta.size();
+    }
+    for (double& e : eta) e -= mean;
+
+    const double band = 0.1 * targetH;
+    std::vector<double> crossings, heights;
+    bool below = eta[0] < -band;
+    double crest = -1e300, trough = 1e300;
+    for (std::size_t k = 1; k < eta.size(); ++k)
+    {
+        crest = std::max(crest, eta[k]);
+        trough = std::min(trough, eta[k]);
+        if (eta[k] < -band) below = true;
+        if (below && eta[k - 1] < 0.0 && eta[k] >= 0.0)
+        {
+            // Up-crossing, interpolated between the samples.
+            const double tc = t[k - 1] + (t[k] - t[k - 1]) * (-eta[k - 1]) / (eta[k] - eta[k - 1]);
+            if (!crossings.empty()) heights.push_back(crest - trough);
+            crossings.push_back(tc);
+            crest = -1e300;
+            trough = 1e300;
+            below = false;
+        }
+    }
+    if (heights.size() < 2)
+    {
+        std::cerr << "waveHeight: fewer than two waves in the window\n";
+        return 1;
+    }
+    double H = 0.0;
+    for (const double h : heights) H += h / heights.size();
+    const double T = (crossings.back() - crossings.front()) / (crossings.size() - 1);
+    const double errH = (H - targetH) / targetH, errT = (T - targetT) / targetT;
+    std::cout << std::setprecision(4) << "waves: " << heights.size() << "; heights [m]:";
+    for (const double h : heights) std::cout << " " << h;
+    std::cout << "\nmean height " << H << " m (target " << targetH << ", " << 100 * errH << " %), period " << T
+              << " s (target " << targetT << ", " << 100 * errT << " %), mean level " << mean << " m\n";
+    const bool ok = std::abs(errH) <= maxHeightError && std::abs(errT) <= maxPeriodError;
+    std::cout << (ok ? "PASS" : "FAIL") << ": height within " << 100 * maxHeightError << " %, period within "
+              << 100 * maxPeriodError << " %\n";
+    return ok ? 0 : 1;
+}
+catch (const std::exception& e)
+{
+    std::cerr << "waveHeight: " << e.what() << "\n";
+    return 2;
+}
