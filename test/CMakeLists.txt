@@ -69,3 +69,12 @@ tutorial_test(staticDropletNoTension staticDroplet control OVERRIDES mpsSchemes.
 tutorial_test(squareDroplet squareDroplet oscillation COMMAND droplet oscillation ${runs}/squareDroplet 1.75e-3 0.10)
 tutorial_test(squareDropletNoTension squareDroplet keepsSquare OVERRIDES mpsSchemes.model none endTime 3e-3
   COMMAND droplet keepsSquare ${runs}/squareDropletNoTension 1.75e-3 0.25)
+
+# Waves (doc/waves.md): the flume against linear theory, the breakwater's overtopping at a coarse
+# resolution (both variants, with the figures), water leaving an open domain.
+tutorial_test(waveFlume waveFlume waveHeight
+  COMMAND waveHeight ${runs}/waveFlume 3.03 5.0 8.0 0.04 1.0 0.10 0.02)
+tutorial_test(verticalBreakwater verticalBreakwater overtopping
+  OVERRIDES particleDict.particleSpacing 0.02 maxDeltaT 2e-3 endTime 6
+  COMMAND ${scripts}/overtopping.sh ${runs}/verticalBreakwater standard surfaceTension)
+regression_test(leaving ${scripts}/leaving.sh ${tutorials}/damBreak ${runs}/leaving)

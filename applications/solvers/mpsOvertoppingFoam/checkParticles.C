@@ -1,6 +1,7 @@
 #include "mpsSolver.H"
 
 #include <cmath>
+#include <iostream>
 #include <sstream>
 
 using namespace mps;
@@ -17,8 +18,9 @@ std::string format(const vector& v)
 }
 } // namespace
 
-void mpsSolver::checkParticles() const
+void mpsSolver::checkParticles()
 {
+    std::vector<std::int32_t> keep;
     for (std::size_t i = 0; i < particles_.size(); ++i)
     {
         const bool finite = particles_.position[i].allFinite() && particles_.velocity[i].allFinite()
@@ -33,7 +35,12 @@ void mpsSolver::checkParticles() const
             throw blowUp(s.str());
         }
         const vector& x = particles_.position[i];
-        if ((x.array() < info_.domainMin.array()).any() || (x.array() > info_.domainMax.array()).any())
+        const bool outside = (x.array() < info_.domainMin.array()).any() || (x.array() > info_.domainMax.array()).any();
+        if (outside && removeLeavingParticles_ && particles_.type[i] == particleType::fluid)
+        {
+            continue; // water leaving through an open side of the domain: removed below and counted
+        }
+        if (outside)
         {
             std::ostringstream s;
             s << "particle " << particles_.id[i] << " (" << name(particles_.type[i]) << ") left the domain at time "
@@ -42,5 +49,15 @@ void mpsSolver::checkParticles() const
               << " m/s; enlarge `domain` in system/particleDict or look for a blow-up)";
             throw blowUp(s.str());
         }
+        keep.push_back(std::int32_t(i));
+    }
+    if (keep.size() < particles_.size())
+    {
+        const std::size_t removed = particles_.size() - keep.size();
+        removedParticles_ += long(removed);
+        particles_.permute(keep);
+        updateNeighbours(false);
+        std::cout << "Removed " << removed << " fluid particle(s) that left the domain; " << removedParticles_
+                  << " in this run\n";
     }
 }

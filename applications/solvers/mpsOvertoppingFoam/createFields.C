@@ -71,6 +71,9 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
     particles_.enableSurfaceFields(surfaceLayerOutput_, surfaceTension_ != nullptr, sprayOutput_);
     collision_ = collision::New(schemes, disc_.l0);
     source_ = pressure::sourceSettings::read(schemes);
+    const dictionary domain = schemes.subDictOrEmpty("domain");
+    removeLeavingParticles_ = domain.getChoice("leaving", {"stop", "remove"}, "stop") == "remove";
+    domain.checkUnknownKeys();
     const dictionary search = schemes.subDictOrEmpty("neighbourSearch");
     skin_ = search.getOrDefault<double>("skin", 0.3) * disc_.l0;
     if (!(skin_ >= 0.0 && skin_ <= disc_.l0 * 2.0))

@@ -132,7 +132,9 @@ int mpsSolver::run()
               << (steps ? 1e6 * wall / (double(steps) * particles_.size()) : 0.0) << " us/particle-step\n"
               << "PPE iterations: mean " << (steps ? double(ppeIterations_) / steps : 0.0) << ", max "
               << ppeMaxIterations_ << ", not converged in " << ppeNotConverged_ << " step(s); neighbour lists built "
-              << neighbourRebuilds_ << " times\n";
+              << neighbourRebuilds_ << " times\n"
+              << "Fluid particles: " << particles_.count(particleType::fluid) << " at the end, " << removedParticles_
+              << " removed on leaving the domain\n";
     timers_.report(std::cout, steps, particles_.size());
     return 0;
 }

@@ -11,7 +11,7 @@ Description
         predictor.C          explicit viscosity, gravity and surface tension, u* and r*, collisions
         pressureCorrector.C  n*, free surface, PPE assembly and Belos solve
         corrector.C          u = u* - dt/rho grad p, r = r* + dt u'
-        checkParticles.C     NaN and escape diagnosis
+        checkParticles.C     NaN and escape diagnosis; removal of water leaving an open domain
         writeFields.C        time directories, the .pvd series, purgeWrite
         createFields.C       reads the case and the starting state
 \*---------------------------------------------------------------------------*/
@@ -64,7 +64,7 @@ private:
     void predictor();
     void pressureCorrector();
     void corrector();
-    void checkParticles() const;
+    void checkParticles();
     void writeFields();
     void rereadControlDict();
     void writeLastGoodState();
@@ -93,6 +93,9 @@ private:
     std::vector<std::unique_ptr<mps::functionObject>> functionObjects_;
     mps::pressure::sourceSettings source_;
     std::unique_ptr<mps::pressure::pressureSolver> pressureSolver_;
+    //- Fluid particles that leave the domain box are removed and counted (else: the run stops)
+    bool removeLeavingParticles_ = false;
+    long removedParticles_ = 0;
     //- Skin of the Verlet neighbour list [m]
     mps::scalar skin_ = 0.0;
 

@@ -79,6 +79,7 @@ template <class T> void permuteField(std::vector<T>& field, const std::vector<st
     {
         field[k] = old[order[k]];
     }
+    field.resize(order.size());
 }
 } // namespace
 

@@ -63,7 +63,8 @@ struct particles
     //  and acceleration of surface tension, the spray flag
     void enableSurfaceFields(bool layer, bool surfaceTension, bool spray);
 
-    //- Reorder every field: new particle k is old particle order[k]
+    //- Reorder every field: new particle k is old particle order[k]; the particles an order leaves
+    //  out are dropped
     void permute(const std::vector<std::int32_t>& order);
 
     //- Number of particles of one kind
