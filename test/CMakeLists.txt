@@ -70,10 +70,15 @@ tutorial_test(squareDroplet squareDroplet oscillation COMMAND droplet oscillatio
 tutorial_test(squareDropletNoTension squareDroplet keepsSquare OVERRIDES mpsSchemes.model none endTime 3e-3
   COMMAND droplet keepsSquare ${runs}/squareDropletNoTension 1.75e-3 0.25)
 
-# Waves (doc/waves.md): the flume against linear theory, the breakwater's overtopping at a coarse
-# resolution (both variants, with the figures), water leaving an open domain.
-tutorial_test(waveFlume waveFlume waveHeight
-  COMMAND waveHeight ${runs}/waveFlume 3.03 5.0 8.0 0.04 1.0 0.10 0.02)
+# Waves (doc/waves.md): the breakwater's overtopping at a coarse resolution (both variants, with
+# the figures), water leaving an open domain; and, label `validation` (about half an hour on two
+# cores, not in the default ./Alltest), the flume against linear theory 2 and 2.5 wavelengths out.
+tutorial_test(waveFlume waveFlume waveHeight2L
+  COMMAND waveHeight ${runs}/waveFlume 2.42 5.0 8.0 0.04 1.0 0.10 0.02)
+regression_test(waveFlume.waveHeight2.5L waveHeight ${runs}/waveFlume 3.03 5.0 8.0 0.04 1.0 0.10 0.02)
+set_tests_properties(regression.waveFlume.waveHeight2.5L PROPERTIES FIXTURES_REQUIRED waveFlume)
+set_tests_properties(regression.waveFlume.run regression.waveFlume.waveHeight2L regression.waveFlume.waveHeight2.5L
+  PROPERTIES LABELS "regression;validation")
 tutorial_test(verticalBreakwater verticalBreakwater overtopping
   OVERRIDES particleDict.particleSpacing 0.02 maxDeltaT 2e-3 endTime 6
   COMMAND ${scripts}/overtopping.sh ${runs}/verticalBreakwater standard surfaceTension)

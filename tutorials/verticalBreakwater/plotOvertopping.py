@@ -92,7 +92,7 @@ def main():
             groups = {"wall": [], "water": [], "surface": [], "spray": []}
             for p in parts:
                 x, y = float(p["x"]), float(p["y"])
-                if x < 2.2:
+                if x < 1.7:
                     continue  # the wall region only
                 if p["type"] != "0":
                     groups["wall"].append((x, y))
@@ -107,7 +107,7 @@ def main():
                 if pts:
                     ax.scatter(*zip(*pts), s=1.5, c=style[name], label=name, linewidths=0)
             ax.set_aspect("equal")
-            ax.set_xlim(2.2, 3.6)
+            ax.set_xlim(1.7, 3.1)
             ax.set_ylim(-0.05, 0.6)
             ax.set_title("%s, t = %s s (surface: %s)" % (v, t, "delta1" if layer == "surfaceLayer" else "delta0"),
                          fontsize=8)
