@@ -70,8 +70,8 @@ tutorial_test(squareDroplet squareDroplet oscillation COMMAND droplet oscillatio
 tutorial_test(squareDropletNoTension squareDroplet keepsSquare OVERRIDES mpsSchemes.model none endTime 3e-3
   COMMAND droplet keepsSquare ${runs}/squareDropletNoTension 1.75e-3 0.25)
 
-# Waves (doc/waves.md): the breakwater's overtopping at a coarse resolution (both variants, with
-# the figures), water leaving an open domain; and, label `validation` (about half an hour on two
+# Waves (doc/waves.md): the breakwater's overtopping to t = 5 s (both variants, with the figures),
+# water leaving an open domain; and, label `validation` (about half an hour on two
 # cores, not in the default ./Alltest), the flume against linear theory 2 and 2.5 wavelengths out.
 tutorial_test(waveFlume waveFlume waveHeight2L
   COMMAND waveHeight ${runs}/waveFlume 2.42 5.0 8.0 0.04 1.0 0.10 0.02)
@@ -80,6 +80,6 @@ set_tests_properties(regression.waveFlume.waveHeight2.5L PROPERTIES FIXTURES_REQ
 set_tests_properties(regression.waveFlume.run regression.waveFlume.waveHeight2L regression.waveFlume.waveHeight2.5L
   PROPERTIES LABELS "regression;validation")
 tutorial_test(verticalBreakwater verticalBreakwater overtopping
-  OVERRIDES particleDict.particleSpacing 0.02 maxDeltaT 2e-3 endTime 6
+  OVERRIDES endTime 5
   COMMAND ${scripts}/overtopping.sh ${runs}/verticalBreakwater standard surfaceTension)
 regression_test(leaving ${scripts}/leaving.sh ${tutorials}/damBreak ${runs}/leaving)

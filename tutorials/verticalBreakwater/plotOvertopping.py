@@ -81,7 +81,7 @@ def main():
              if all(os.path.exists(os.path.join("cases", v, t, "particles.csv")) for v in args.variants)]
     if not times:
         return
-    fig, axes = plt.subplots(len(times), len(args.variants), figsize=(6 * len(args.variants), 2.2 * len(times)),
+    fig, axes = plt.subplots(len(times), len(args.variants), figsize=(5.5 * len(args.variants), 1.9 * len(times)),
                              squeeze=False)
     for row, t in enumerate(times):
         for col, v in enumerate(args.variants):
@@ -105,10 +105,10 @@ def main():
             style = {"wall": "0.3", "water": "#9ecae1", "surface": "#08519c", "spray": "#e6550d"}
             for name, pts in groups.items():
                 if pts:
-                    ax.scatter(*zip(*pts), s=1.5, c=style[name], label=name, linewidths=0)
+                    ax.scatter(*zip(*pts), s=2.5, c=style[name], label=name, linewidths=0)
             ax.set_aspect("equal")
             ax.set_xlim(1.7, 3.1)
-            ax.set_ylim(-0.05, 0.6)
+            ax.set_ylim(-0.05, 0.35)
             ax.set_title("%s, t = %s s (surface: %s)" % (v, t, "delta1" if layer == "surfaceLayer" else "delta0"),
                          fontsize=8)
             ax.tick_params(labelsize=7)

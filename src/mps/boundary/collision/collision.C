@@ -12,13 +12,14 @@ std::unique_ptr<collision> collision::New(const dictionary& schemes, scalar l0)
 {
     const dictionary dict = schemes.subDictOrEmpty("collision");
     const std::string type = dict.getChoice("type", {"koshizuka", "none"}, "koshizuka");
+    // The coefficients are read either way, so that switching the model off is a one-word edit.
+    const scalar distance = dict.getOrDefault<double>("distance", 0.5);
+    const scalar restitution = dict.getOrDefault<double>("restitution", 0.2);
     if (type == "none")
     {
         dict.checkUnknownKeys();
         return nullptr;
     }
-    const scalar distance = dict.getOrDefault<double>("distance", 0.5);
-    const scalar restitution = dict.getOrDefault<double>("restitution", 0.2);
     if (!(distance > 0.0 && distance < 1.0))
     {
         dict.fail("distance", "keyword 'distance': expected a value in (0, 1) l0");
