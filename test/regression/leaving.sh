@@ -7,6 +7,7 @@
 set -uo pipefail
 tutorial=$1; work=$2
 . "${MPS_PROJECT_DIR:?}/etc/bashrc"
+. "$(dirname "$0")/waterBalance.sh"
 rm -rf "$work"; mkdir -p "$(dirname "$work")"; cp -r "$tutorial" "$work"; cd "$work" || exit 1
 ./Allclean
 sed -i 's/points: \[\[0, 0.45\], \[0, 0\], \[0.584, 0\], \[0.584, 0.45\]\]/points: [[0, 0.45], [0, 0], [0.4, 0]]/' system/particleDict
@@ -17,8 +18,7 @@ fail() { echo "FAIL: $*"; exit 1; }
 grep -q '\[0.4, 0\]\]' system/particleDict || fail "could not open the tank"
 mpsParticleGen -case . > log.mpsParticleGen 2>&1 || fail "mpsParticleGen failed"
 mpsOvertoppingFoam -case . > log.mpsOvertoppingFoam 2>&1 || fail "the run stopped (exit $?): $(grep -A1 FATAL log.mpsOvertoppingFoam)"
-initial=$(sed -n 's/^Starting from time 0 ([0-9]* particles: \([0-9]*\) fluid.*/\1/p' log.mpsOvertoppingFoam)
-read -r final removed < <(sed -n 's/^Fluid particles: \([0-9]*\) at the end, \([0-9]*\) removed.*/\1 \2/p' log.mpsOvertoppingFoam)
+read -r initial final removed < <(waterBalance log.mpsOvertoppingFoam)
 echo "fluid particles: $initial at the start, $final at the end, $removed removed"
 [ -n "$initial" ] && [ -n "$final" ] || fail "no particle counts in the log"
 [ "$removed" -gt 0 ] || fail "no particle left the domain: the test case does not test anything"

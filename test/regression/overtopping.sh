@@ -4,6 +4,7 @@
 #     overtopping.sh TUTORIAL_RUN_DIR VARIANT...
 set -uo pipefail
 run=$1; shift
+. "$(dirname "$0")/waterBalance.sh"
 fail() { echo "FAIL: $*"; exit 1; }
 for variant in "$@"; do
     case=$run/cases/$variant
@@ -11,8 +12,7 @@ for variant in "$@"; do
     [ -f "$log" ] || fail "$variant: no log"
     last=$(grep -v '^#' "$case/postProcessing/overtopping/0/overtopping.dat" | tail -n 1)
     volume=$(echo "$last" | awk '{print $3}'); count=$(echo "$last" | awk '{print $4}')
-    initial=$(sed -n 's/^Starting from time 0 ([0-9]* particles: \([0-9]*\) fluid.*/\1/p' "$log")
-    read -r final removed < <(sed -n 's/^Fluid particles: \([0-9]*\) at the end, \([0-9]*\) removed.*/\1 \2/p' "$log")
+    read -r initial final removed < <(waterBalance "$log")
     echo "$variant: overtopping $volume m^2 ($count particles); fluid $initial at the start, $final at the end, $removed removed"
     awk -v v="$volume" 'BEGIN { exit !(v > 0) }' || fail "$variant: no overtopping"
     [ -n "$final" ] && [ $((final + removed)) -eq "$initial" ] || fail "$variant: water not conserved"

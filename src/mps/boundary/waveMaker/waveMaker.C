@@ -203,8 +203,8 @@ std::unique_ptr<waveMaker> waveMaker::New(const dictionary& waveProperties, cons
         text << "paddleFile (" << file << ")";
     }
     d.checkUnknownKeys();
-    auto maker = std::make_unique<waveMaker>(k, std::move(signal), region, hinge, depth, "");
-    maker->description_ = "paddle '" + paddle + "', " + text.str();
+    auto maker = std::make_unique<waveMaker>(k, std::move(signal), region, hinge, depth,
+                                             "paddle '" + paddle + "', " + text.str());
     maker->setRestPositions(p, t);
     return maker;
 }
