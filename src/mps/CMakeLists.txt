@@ -3,6 +3,7 @@ add_library(mpsCore
   core/particles.C
   core/physicalProperties.C
   core/phaseTimers.C
+  core/memoryUsage.C
   kernel/weight.C
   kernel/discretisation.C
   neighbour/neighbourList.C

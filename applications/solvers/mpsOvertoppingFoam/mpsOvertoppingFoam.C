@@ -13,6 +13,7 @@ Usage
 \*---------------------------------------------------------------------------*/
 #include "mpsSolver.H"
 
+#include "core/memoryUsage.H"
 #include "io/dictionary.H"
 
 #include <chrono>
@@ -135,6 +136,11 @@ int mpsSolver::run()
               << neighbourRebuilds_ << " times\n"
               << "Fluid particles: " << particles_.count(particleType::fluid) << " at the end, " << removedParticles_
               << " removed on leaving the domain\n";
+    const std::size_t peak = peakResidentBytes();
+    const std::size_t aboveStartup = peak > startupResidentBytes_ ? peak - startupResidentBytes_ : 0;
+    std::cout << "Peak memory: " << peak / 1048576.0 << " MiB resident, " << aboveStartup / 1048576.0
+              << " MiB above the " << startupResidentBytes_ / 1048576.0 << " MiB of the libraries at start-up ("
+              << (particles_.size() ? double(aboveStartup) / particles_.size() : 0.0) << " bytes/particle)\n";
     timers_.report(std::cout, steps, particles_.size());
     return 0;
 }
@@ -167,6 +173,7 @@ int main(int argc, char* argv[])
         return 1;
     }
 
+    retainFreedMemory();
     pressure::parallelSession session(argc, argv);
     try
     {

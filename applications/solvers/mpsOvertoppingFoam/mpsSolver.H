@@ -20,6 +20,7 @@ Description
 #include "boundary/collision/collision.H"
 #include "boundary/dampingZone/dampingZone.H"
 #include "boundary/waveMaker/waveMaker.H"
+#include "core/memoryUsage.H"
 #include "core/phaseTimers.H"
 #include "core/physicalProperties.H"
 #include "freeSurface/auxiliaryCell/auxiliaryCellCriterion.H"
@@ -119,6 +120,8 @@ private:
     bool lastGoodWritten_ = true;
 
     // Statistics
+    //- Resident memory before the case was read: libraries, MPI, Kokkos [bytes]
+    std::size_t startupResidentBytes_ = mps::residentBytes();
     mps::phaseTimers timers_;
     long ppeIterations_ = 0;
     int ppeMaxIterations_ = 0;
