@@ -35,8 +35,9 @@ assembled assembleOn(const particles& p, const kernel::discretisation& disc, con
 
 } // namespace
 
-// A 9 x 9 block whose outer ring is free surface: 49 unknowns, a symmetric, diagonally dominant
-// matrix with the MPS Laplacian's weights, and the source term of the relaxed Koshizuka-Oka form.
+// A 9 x 9 block whose outer ring is free surface: 81 rows, 49 of them unknowns, a symmetric,
+// diagonally dominant matrix with the MPS Laplacian's weights, the source term of the relaxed
+// Koshizuka-Oka form, and p = 0 rows (at the scale of the diagonal) for the 32 surface particles.
 TEST(poissonSystem, blockWithSurfaceRing)
 {
     const double l0 = 0.01, rho = 1000.0, dt = 1e-3;
@@ -52,7 +53,8 @@ TEST(poissonSystem, blockWithSurfaceRing)
     s.relaxation = 0.2;
     s.compressibility = 1e-9;
     const auto a = assembleOn(p, disc, s, rho, dt);
-    ASSERT_EQ(a.system.size(), 49u);
+    ASSERT_EQ(a.system.size(), 81u);
+    EXPECT_EQ(a.system.unknowns(), 49u);
     EXPECT_EQ(a.system.referencedClusters, 0u);
 
     const double c = disc.laplacianCoefficient();
@@ -60,7 +62,9 @@ TEST(poissonSystem, blockWithSurfaceRing)
     for (std::size_t r = 0; r < a.system.size(); ++r)
     {
         const std::size_t i = a.system.particleOf[r];
-        EXPECT_EQ(a.system.unknownOf[i], static_cast<int>(r));
+        EXPECT_EQ(a.system.rowOf[i], static_cast<int>(r));
+        EXPECT_EQ(a.system.rowIds[r], p.id[i]);
+        EXPECT_EQ(a.system.dirichlet[r], p.freeSurface[i]);
         // Rows sorted, diagonal present.
         for (auto k = a.system.rowOffsets[r] + 1; k < a.system.rowOffsets[r + 1]; ++k)
             EXPECT_LT(a.system.columns[k - 1], a.system.columns[k]);
@@ -77,6 +81,7 @@ TEST(poissonSystem, blockWithSurfaceRing)
             {
                 offDiagonal += value;
                 EXPECT_LT(value, 0.0);
+                EXPECT_FALSE(a.system.dirichlet[r] || a.system.dirichlet[key.second]) << "a p = 0 row is coupled";
                 EXPECT_DOUBLE_EQ(value, a.entries.at({key.second, key.first})) << "not symmetric";
                 const std::size_t j = a.system.particleOf[key.second];
                 EXPECT_NEAR(value, -c * kernel::weight((p.position[j] - p.position[i]).norm(), disc.reLaplacian),
@@ -85,7 +90,8 @@ TEST(poissonSystem, blockWithSurfaceRing)
         }
         EXPECT_NEAR(a.entries.at({static_cast<int>(r), static_cast<int>(r)}), c * sumW + alpha, 1e-9 * c * sumW);
         EXPECT_GE(a.entries.at({static_cast<int>(r), static_cast<int>(r)}) + offDiagonal, alpha * (1 - 1e-12));
-        const double expectedRhs = s.relaxation * rho / (dt * dt) * (p.numberDensity[i] / disc.numberDensity.n0 - 1.0);
+        const double expectedRhs = a.system.dirichlet[r] ? 0.0
+                                   : s.relaxation * rho / (dt * dt) * (p.numberDensity[i] / disc.numberDensity.n0 - 1.0);
         EXPECT_NEAR(a.system.rhs[r], expectedRhs, 1e-9 * std::abs(expectedRhs));
     }
 }
@@ -109,9 +115,10 @@ TEST(poissonSystem, mixedSource)
     neighbourList list;
     list.build(p.position, disc.largestRadius());
     const auto system = pressure::assemble(p, list, disc, s, rho, dt, &divergence);
-    ASSERT_EQ(system.size(), 25u);
+    ASSERT_EQ(system.unknowns(), 25u);
     for (std::size_t r = 0; r < system.size(); ++r)
     {
+        if (system.dirichlet[r]) continue;
         const std::size_t i = system.particleOf[r];
         const double expected = -(1.0 - 0.05) * rho / dt * divergence[i]
                                 + 0.05 * rho / (dt * dt) * (p.numberDensity[i] / disc.numberDensity.n0 - 1.0);
@@ -132,9 +139,10 @@ TEST(poissonSystem, dummiesAndUngroundedIsland)
     p.numberDensity[20] = 0.9 * disc.numberDensity.n0;
     const auto a = assembleOn(p, disc, pressure::sourceSettings{}, 1000.0, 1e-3);
     EXPECT_EQ(a.system.referencedClusters, 1u);
-    EXPECT_EQ(a.system.size(), 36u - 6u - 1u);
-    EXPECT_EQ(a.system.unknownOf[20], -1) << "the reference particle is the one of least n";
-    for (std::size_t i = 0; i < 6; ++i) EXPECT_EQ(a.system.unknownOf[i], -1);
+    EXPECT_EQ(a.system.size(), 36u - 6u);
+    EXPECT_EQ(a.system.unknowns(), 36u - 6u - 1u);
+    EXPECT_TRUE(a.system.dirichlet[a.system.rowOf[20]]) << "the reference particle is the one of least n";
+    for (std::size_t i = 0; i < 6; ++i) EXPECT_EQ(a.system.rowOf[i], -1);
     // Coincident particles (r = 0) must not leave a hole in a row.
     p.append(p.position[14], particleType::fluid, 100, 0);
     const auto b = assembleOn(p, disc, pressure::sourceSettings{}, 1000.0, 1e-3);

@@ -13,15 +13,19 @@ using namespace mps;
 namespace
 {
 
-pressure::poissonSystem hydrostaticLikeSystem(neighbourList& list)
+//- A 30 x 20 block with a free-surface top row; `drift` shifts the source and moves some particles,
+//  `extraSurface` more surface particles, as from one time step to the next.
+pressure::poissonSystem hydrostaticLikeSystem(neighbourList& list, double drift = 0.0, int extraSurface = 0)
 {
     const double l0 = 0.01;
     const kernel::discretisation disc(l0, 2.1, 2.1, 3.1);
     particles p = test::squareLattice(30, 20, l0);
     for (std::size_t i = 0; i < p.size(); ++i)
     {
-        p.freeSurface[i] = i / 30 == 19; // top row
-        p.numberDensity[i] = disc.numberDensity.n0 * (1.0 + 0.01 * std::sin(0.37 * static_cast<double>(i)));
+        p.freeSurface[i] = i / 30 == 19 || (i / 30 == 18 && static_cast<int>(i % 30) < extraSurface);
+        p.numberDensity[i] =
+            disc.numberDensity.n0 * (1.0 + 0.01 * std::sin(0.37 * static_cast<double>(i) + drift));
+        p.position[i].y() += 0.05 * l0 * drift * std::sin(0.11 * static_cast<double>(i));
     }
     list.build(p.position, disc.largestRadius());
     return pressure::assemble(p, list, disc, pressure::sourceSettings{}, 1000.0, 1e-3);
@@ -95,4 +99,44 @@ TEST(pressureSolver, unknownPreconditionerNamesTheChoices)
         EXPECT_NE(what.find("system/mpsSolution:5:"), std::string::npos) << what;
         EXPECT_NE(what.find("RILUK"), std::string::npos) << what;
     }
+}
+
+// A kept preconditioner serves solves whose rows are the same particles, up to maxSteps of them;
+// every solve still reaches the tolerance in its true residual. Other rows get a new one.
+TEST(pressureSolver, keepsThePreconditionerWhileTheRowsAreTheSameParticles)
+{
+    for (const std::string type : {"MueLu", "RELAXATION"})
+    {
+        pressure::pressureSolver s(dictionary::parse(
+            "solvers:\n  p:\n    solver: CG\n    tolerance: 1e-10\n    maxIter: 2000\n    preconditioner:\n"
+            "      type: " + type + "\n      reuse: {maxSteps: 3, iterationGrowth: 100}\n",
+            "mpsSolution"));
+        std::vector<int> ages;
+        for (int step = 0; step < 5; ++step)
+        {
+            neighbourList list;
+            const auto system = hydrostaticLikeSystem(list, 0.3 * step, step);
+            std::vector<double> x(system.size(), 0.0);
+            const auto result = s.solve(system, x);
+            EXPECT_TRUE(result.converged) << type << " step " << step;
+            EXPECT_LT(relativeResidual(system, x), 1e-9) << type << " step " << step;
+            ages.push_back(result.preconditionerAge);
+        }
+        EXPECT_EQ(ages, (std::vector<int>{0, 1, 2, 0, 1})) << type;
+
+        // One particle fewer: the rows are other particles, so a new preconditioner.
+        neighbourList list;
+        auto system = hydrostaticLikeSystem(list, 1.5, 0);
+        system.rowIds.back() = -1;
+        std::vector<double> x(system.size(), 0.0);
+        EXPECT_EQ(s.solve(system, x).preconditionerAge, 0) << type;
+    }
+}
+
+TEST(pressureSolver, rejectsANegativeReuseCount)
+{
+    EXPECT_THROW(pressure::pressureSolver(dictionary::parse(
+                     "solvers:\n  p:\n    preconditioner:\n      type: MueLu\n      reuse: {maxSteps: -1}\n",
+                     "mpsSolution")),
+                 inputError);
 }

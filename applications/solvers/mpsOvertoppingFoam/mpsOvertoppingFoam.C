@@ -64,7 +64,9 @@ int mpsSolver::run()
 {
     const auto wallStart = std::chrono::steady_clock::now();
     const double cpuStart = double(std::clock()) / CLOCKS_PER_SEC;
-    updateNeighbours(true);
+    // A fresh start sorts; a restart keeps the order it was written in, which is the order an
+    // uninterrupted run has at that step, so that the two go on identically.
+    updateNeighbours(index_ == 0);
     std::cout << "Starting time loop\n\n";
     const scalar endEps = 1e-9 * control_.deltaT;
     bool stop = false;
@@ -95,7 +97,7 @@ int mpsSolver::run()
 
         try
         {
-            updateNeighbours(true);
+            updateNeighbours(index_ % sortInterval_ == 0);
             surfaceTensionForce();
             predictor();
             pressureCorrector();

@@ -99,6 +99,9 @@ private:
     long removedParticles_ = 0;
     //- Skin of the Verlet neighbour list [m]
     mps::scalar skin_ = 0.0;
+    //- Steps between re-sorts of the particles by cell: between them the PPE rows stay the same
+    //  particles, so the pressure solver can keep its preconditioner
+    int sortInterval_ = 20;
 
     // State
     mps::particles particles_;

@@ -30,7 +30,8 @@ void mpsSolver::pressureCorrector()
 
     // Warm start from the previous pressure.
     std::vector<scalar> p(system.size());
-    for (std::size_t r = 0; r < system.size(); ++r) p[r] = particles_.pressure[system.particleOf[r]];
+    for (std::size_t r = 0; r < system.size(); ++r)
+        p[r] = system.dirichlet[r] ? 0.0 : particles_.pressure[system.particleOf[r]];
     const pressure::solveResult result = pressureSolver_->solve(system, p);
     timers_.add(phaseTimers::preconditioner, result.setupSeconds);
     timers_.add(phaseTimers::solve, result.solveSeconds);
@@ -38,7 +39,8 @@ void mpsSolver::pressureCorrector()
     std::fill(particles_.pressure.begin(), particles_.pressure.end(), 0.0);
     for (std::size_t r = 0; r < system.size(); ++r)
     {
-        const scalar value = p[r];
+        // Dirichlet rows are p = 0 exactly, not to the solver's tolerance.
+        const scalar value = system.dirichlet[r] ? 0.0 : p[r];
         particles_.pressure[system.particleOf[r]] = source_.clipNegativePressure ? std::max(value, 0.0) : value;
     }
 
@@ -46,7 +48,10 @@ void mpsSolver::pressureCorrector()
     ppeMaxIterations_ = std::max(ppeMaxIterations_, result.iterations);
     std::cout << "Belos " << pressureSolver_->description()
               << ":  Solving for p, Initial residual = " << result.initialResidual
-              << ", Final residual = " << result.finalResidual << ", No Iterations " << result.iterations << "\n";
+              << ", Final residual = " << result.finalResidual << ", No Iterations " << result.iterations;
+    if (result.preconditionerAge > 0) std::cout << " (preconditioner of " << result.preconditionerAge << " steps ago)";
+    if (result.preconditionerRebuilt) std::cout << " (kept preconditioner failed; built a new one)";
+    std::cout << "\n";
     if (system.referencedClusters > 0)
     {
         std::cout << "    " << system.referencedClusters

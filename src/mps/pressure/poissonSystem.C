@@ -37,6 +37,11 @@ sourceSettings sourceSettings::read(const dictionary& schemes)
     return s;
 }
 
+std::size_t poissonSystem::unknowns() const
+{
+    return static_cast<std::size_t>(std::count(dirichlet.begin(), dirichlet.end(), 0));
+}
+
 namespace
 {
 
@@ -123,17 +128,19 @@ poissonSystem assemble(const particles& p, const neighbourList& list, const kern
         }
     }
 
-    // 2. Number the unknowns in particle order (particles are cell-ordered, so rows are local).
-    system.unknownOf.assign(n, -1);
+    // 2. One row per pressure-carrying particle, in particle order (particles are cell-ordered,
+    //    so rows are local).
+    system.rowOf.assign(n, -1);
     for (std::size_t i = 0; i < n; ++i)
     {
-        if (carriesPressure(i) && !dirichlet[i])
-        {
-            system.unknownOf[i] = static_cast<std::int32_t>(system.particleOf.size());
-            system.particleOf.push_back(static_cast<std::int32_t>(i));
-        }
+        if (!carriesPressure(i)) continue;
+        system.rowOf[i] = static_cast<std::int32_t>(system.particleOf.size());
+        system.particleOf.push_back(static_cast<std::int32_t>(i));
+        system.rowIds.push_back(p.id[i]);
+        system.dirichlet.push_back(dirichlet[i]);
     }
     const std::size_t m = system.particleOf.size();
+    auto isUnknown = [&](std::int32_t j) { return system.rowOf[j] >= 0 && !dirichlet[j]; };
 
     // 3. Row lengths, then fill: diagonal plus one entry per unknown neighbour.
     std::vector<std::int64_t> length(m + 1, 0);
@@ -142,9 +149,9 @@ poissonSystem assemble(const particles& p, const neighbourList& list, const kern
                     {
                         const std::size_t i = system.particleOf[row];
                         std::int64_t count = 1;
-                        for (const std::int32_t j : list.neighbours(i))
+                        if (!dirichlet[i])
                         {
-                            count += system.unknownOf[j] >= 0 && couples(i, j);
+                            for (const std::int32_t j : list.neighbours(i)) count += isUnknown(j) && couples(i, j);
                         }
                         length[row + 1] = count;
                     });
@@ -171,13 +178,16 @@ poissonSystem assemble(const particles& p, const neighbourList& list, const kern
                             const scalar w = kernel::weight((p.position[j] - p.position[i]).norm(), re);
                             const scalar a = coefficient * w;
                             diagonal += a;
-                            if (system.unknownOf[j] >= 0)
+                            if (!dirichlet[i] && isUnknown(j))
                             {
-                                system.columns[k] = system.unknownOf[j];
+                                system.columns[k] = system.rowOf[j];
                                 system.values[k] = -a;
                                 ++k;
                             }
                         }
+                        // A Dirichlet row d_i p_i = 0 keeps the diagonal it would have, so that every
+                        // row has the same scale (an isolated particle without compressibility: 1).
+                        if (dirichlet[i] && !(diagonal > 0.0)) diagonal = 1.0;
                         system.columns[begin] = static_cast<std::int32_t>(row);
                         system.values[begin] = diagonal;
                         // Sort the row by column (Tpetra's local constructor wants sorted rows), in
@@ -197,9 +207,13 @@ poissonSystem assemble(const particles& p, const neighbourList& list, const kern
                             system.values[f] = value;
                         }
                         const scalar densityError = (p.numberDensity[i] - n0) / n0;
-                        system.rhs[row] = mixed ? -(1.0 - source.mixedWeight) * rho / dt * (*divergence)[i]
-                                                      + source.mixedWeight * rho / (dt * dt) * densityError
-                                                : sourceFactor * densityError;
+                        if (dirichlet[i])
+                            system.rhs[row] = 0.0;
+                        else if (mixed)
+                            system.rhs[row] = -(1.0 - source.mixedWeight) * rho / dt * (*divergence)[i]
+                                              + source.mixedWeight * rho / (dt * dt) * densityError;
+                        else
+                            system.rhs[row] = sourceFactor * densityError;
                     });
     return system;
 }

@@ -4,14 +4,18 @@ Class
 
 Description
     The pressure Poisson equation of standard MPS (Koshizuka & Oka 1996),
-    assembled directly in compressed-row form. For every fluid or wall
+    assembled directly in compressed-row form. Every particle that carries
+    pressure (fluid or wall, not dummy) has a row, in particle order. For a
     particle i that is not a Dirichlet (surface) particle:
 
         -<lap p>_i + (alpha rho / dt^2) p_i = gamma (rho / dt^2) (n*_i - n0) / n0
 
-    with the Laplacian of operators/operators.H; the matrix is symmetric
-    positive definite. alpha is the compressibility [1/Pa], gamma the source
-    relaxation. Dirichlet neighbours (p = 0) contribute to the diagonal only.
+    with the Laplacian of operators/operators.H; alpha is the
+    compressibility [1/Pa], gamma the source relaxation. A Dirichlet particle
+    has the row p_i = 0, and its neighbours carry its coupling on their
+    diagonal only, so the matrix stays symmetric positive definite. Dirichlet
+    rows keep the system the same size from step to step while the particles
+    keep their order, which lets the solver reuse its preconditioner.
 
     A cluster of unknowns that touches no Dirichlet particle has its pressure
     defined only up to a constant (the matrix is singular without the
@@ -72,14 +76,18 @@ struct poissonSystem
     std::vector<std::int32_t> columns;
     std::vector<scalar> values;
     std::vector<scalar> rhs;
-    //- Unknown of each particle, -1 for Dirichlet and dummy particles
-    std::vector<std::int32_t> unknownOf;
-    //- Particle of each unknown
+    //- Row of each particle, -1 for dummy particles
+    std::vector<std::int32_t> rowOf;
+    //- Particle of each row, and its persistent id (the solver's test that the rows are unchanged)
     std::vector<std::int32_t> particleOf;
+    std::vector<std::int64_t> rowIds;
+    //- 1 where the row is the Dirichlet condition p = 0
+    std::vector<std::uint8_t> dirichlet;
     //- Clusters that were given a reference particle
     std::size_t referencedClusters = 0;
 
     std::size_t size() const { return particleOf.size(); }
+    std::size_t unknowns() const;
 };
 
 //- Assemble from p.numberDensity (n*) and p.freeSurface

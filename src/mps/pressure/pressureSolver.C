@@ -84,7 +84,71 @@ struct pressureSolver::impl
     Teuchos::RCP<Teuchos::ParameterList> preconditionerParameters = Teuchos::rcp(new Teuchos::ParameterList);
     Teuchos::RCP<const Teuchos::Comm<int>> comm = Tpetra::getDefaultComm();
     Belos::SolverFactory<scalar, multiVectorType, operatorType> factory;
+
+    // Reuse of the preconditioner across solves whose rows are the same particles. M was built
+    // from an earlier matrix; it is still a fixed symmetric positive definite operator, so the
+    // Krylov method converges with it, only in more iterations as the matrix drifts away.
+    int reuseMaxSteps = 0;
+    double reuseIterationGrowth = 1.5;
+    Teuchos::RCP<const mapType> map;
+    std::vector<std::int64_t> rowIds;
+    Teuchos::RCP<operatorType> M;
+    int preconditionerAge = 0;
+    int iterationsWhenBuilt = 0;
+    bool rebuildNext = true;
+
+    Teuchos::RCP<operatorType> buildPreconditioner(const Teuchos::RCP<matrixType>& A) const;
+    //- Belos solve of A x = b, preconditioned by M if there is one; returns converged, sets iterations
+    bool krylov(const Teuchos::RCP<matrixType>& A, multiVectorType& x, const multiVectorType& b,
+                int& iterations);
 };
+
+Teuchos::RCP<operatorType> pressureSolver::impl::buildPreconditioner(const Teuchos::RCP<matrixType>& A) const
+{
+    if (preconditionerType == "none") return Teuchos::null;
+    if (preconditionerType == "MueLu")
+    {
+        Teuchos::ParameterList muelu(*preconditionerParameters);
+        if (!muelu.isParameter("verbosity")) muelu.set("verbosity", std::string("none"));
+        return MueLu::CreateTpetraPreconditioner(Teuchos::rcp_static_cast<operatorType>(A), muelu);
+    }
+    auto prec = Ifpack2::Factory::create<rowMatrixType>(preconditionerType, A);
+    prec->setParameters(*preconditionerParameters);
+    prec->initialize();
+    prec->compute();
+    return prec;
+}
+
+bool pressureSolver::impl::krylov(const Teuchos::RCP<matrixType>& A, multiVectorType& x, const multiVectorType& b,
+                                  int& iterations)
+{
+    auto problem = Teuchos::rcp(new Belos::LinearProblem<scalar, multiVectorType, operatorType>(
+        A, Teuchos::rcpFromRef(x), Teuchos::rcpFromRef(b)));
+    if (!M.is_null())
+    {
+        // Right preconditioning: Belos' BiCGStab has no left form, and the residual the solver
+        // monitors is then the true one for every method.
+        problem->setRightPrec(M);
+    }
+    problem->setProblem();
+
+    auto params = Teuchos::rcp(new Teuchos::ParameterList);
+    params->set("Convergence Tolerance", tolerance);
+    params->set("Maximum Iterations", maxIter);
+    params->set("Implicit Residual Scaling", std::string("Norm of RHS"));
+    params->set("Explicit Residual Scaling", std::string("Norm of RHS"));
+    static const std::map<std::string, std::string> belosName{
+        {"CG", "PSEUDOBLOCK CG"}, {"GMRES", "PSEUDOBLOCK GMRES"}, {"BiCGStab", "BICGSTAB"}};
+    if (solverName == "GMRES")
+    {
+        params->set("Num Blocks", std::min(maxIter, 100));
+    }
+    auto solver = factory.create(belosName.at(solverName), params);
+    solver->setProblem(problem);
+    const Belos::ReturnType status = solver->solve();
+    iterations = solver->getNumIters();
+    return status == Belos::Converged;
+}
 
 pressureSolver::pressureSolver(const dictionary& solution) : impl_(std::make_unique<impl>())
 {
@@ -113,6 +177,20 @@ pressureSolver::pressureSolver(const dictionary& solution) : impl_(std::make_uni
     {
         impl_->preconditionerParameters->set("relaxation: type", std::string("Symmetric Gauss-Seidel"));
     }
+    const dictionary reuse = pc.subDictOrEmpty("reuse");
+    impl_->reuseMaxSteps = reuse.getOrDefault<int>("maxSteps", 0);
+    impl_->reuseIterationGrowth = reuse.getOrDefault<double>("iterationGrowth", 1.5);
+    if (impl_->reuseMaxSteps < 0)
+    {
+        reuse.fail("maxSteps", "keyword 'maxSteps': expected the number of solves a preconditioner is kept "
+                               "(an integer >= 0; 0 builds one every solve)");
+    }
+    if (!(impl_->reuseIterationGrowth >= 1.0))
+    {
+        reuse.fail("iterationGrowth", "keyword 'iterationGrowth': expected a ratio >= 1 of the iterations with "
+                                      "a kept preconditioner to those with a new one");
+    }
+    reuse.checkUnknownKeys();
     pc.checkUnknownKeys();
     p.checkUnknownKeys();
     solvers.checkUnknownKeys();
@@ -133,15 +211,32 @@ solveResult pressureSolver::solve(const poissonSystem& system, std::vector<scala
     {
         return result;
     }
-    const auto map = Teuchos::rcp(new mapType(static_cast<Tpetra::global_size_t>(m), 0, impl_->comm));
+    impl& d = *impl_;
+    const bool sameRows = !d.map.is_null() && d.rowIds == system.rowIds;
+    if (!sameRows)
+    {
+        d.map = Teuchos::rcp(new mapType(static_cast<Tpetra::global_size_t>(m), 0, d.comm));
+        d.rowIds = system.rowIds;
+        d.M = Teuchos::null;
+        d.rebuildNext = true;
+    }
+    const auto& map = d.map;
 
-    // The compressed rows go to Tpetra as they are: no per-entry insertion.
-    Teuchos::ArrayRCP<size_t> rowPointers(m + 1);
-    Teuchos::ArrayRCP<localOrdinal> columnIndices(system.columns.size());
-    Teuchos::ArrayRCP<scalar> values(system.values.size());
-    for (std::size_t r = 0; r <= m; ++r) rowPointers[r] = static_cast<size_t>(system.rowOffsets[r]);
-    std::copy(system.columns.begin(), system.columns.end(), columnIndices.begin());
-    std::copy(system.values.begin(), system.values.end(), values.begin());
+    // The compressed rows go into the Kokkos views Tpetra keeps (one copy, no per-entry insertion).
+    using graphType = matrixType::local_graph_device_type;
+    const std::size_t nnz = system.columns.size();
+    typename graphType::row_map_type::non_const_type rowPointers(
+        Kokkos::view_alloc(Kokkos::WithoutInitializing, "rowPointers"), m + 1);
+    typename graphType::entries_type::non_const_type columnIndices(
+        Kokkos::view_alloc(Kokkos::WithoutInitializing, "columnIndices"), nnz);
+    typename matrixType::local_matrix_device_type::values_type values(
+        Kokkos::view_alloc(Kokkos::WithoutInitializing, "values"), nnz);
+    for (std::size_t r = 0; r <= m; ++r) rowPointers(r) = static_cast<size_t>(system.rowOffsets[r]);
+    for (std::size_t k = 0; k < nnz; ++k)
+    {
+        columnIndices(k) = system.columns[k];
+        values(k) = system.values[k];
+    }
     auto A = Teuchos::rcp(new matrixType(map, map, rowPointers, columnIndices, values));
     A->fillComplete(map, map);
 
@@ -175,60 +270,51 @@ solveResult pressureSolver::solve(const poissonSystem& system, std::vector<scala
         return result;
     }
     result.initialResidual = residualNorm(solution) / bNorm;
-    if (result.initialResidual <= impl_->tolerance)
+    if (result.initialResidual <= d.tolerance)
     {
         result.finalResidual = result.initialResidual;
         return result;
     }
 
-    Teuchos::RCP<operatorType> M;
-    const std::string& type = impl_->preconditionerType;
-    if (type == "MueLu")
+    const bool keep = d.reuseMaxSteps > 0 && !d.rebuildNext && !d.M.is_null() && d.preconditionerAge < d.reuseMaxSteps;
+    if (!keep)
     {
-        Teuchos::ParameterList muelu(*impl_->preconditionerParameters);
-        if (!muelu.isParameter("verbosity")) muelu.set("verbosity", std::string("none"));
-        M = MueLu::CreateTpetraPreconditioner(Teuchos::rcp_static_cast<operatorType>(A), muelu);
-    }
-    else if (type != "none")
-    {
-        auto prec = Ifpack2::Factory::create<rowMatrixType>(type, A);
-        prec->setParameters(*impl_->preconditionerParameters);
-        prec->initialize();
-        prec->compute();
-        M = prec;
+        d.M = Teuchos::null; // the old one goes before the new one is built: less peak memory
+        d.M = d.buildPreconditioner(A);
+        d.preconditionerAge = 0;
     }
     result.setupSeconds = secondsSince(setupStart);
 
     const auto solveStart = std::chrono::steady_clock::now();
-    auto x0 = Teuchos::rcpFromRef(solution);
-    auto problem =
-        Teuchos::rcp(new Belos::LinearProblem<scalar, multiVectorType, operatorType>(A, x0, Teuchos::rcpFromRef(b)));
-    if (!M.is_null())
+    multiVectorType warmStart(solution, Teuchos::Copy);
+    bool converged = d.krylov(A, solution, b, result.iterations);
+    int iterationsWithThisPreconditioner = result.iterations;
+    if (!converged && keep)
     {
-        // Right preconditioning: Belos' BiCGStab has no left form, and the residual the solver
-        // monitors is then the true one for every method.
-        problem->setRightPrec(M);
+        // A kept preconditioner that no longer does: start again with a new one.
+        const auto rebuildStart = std::chrono::steady_clock::now();
+        d.M = Teuchos::null;
+        d.M = d.buildPreconditioner(A);
+        d.preconditionerAge = 0;
+        result.setupSeconds += secondsSince(rebuildStart);
+        Tpetra::deep_copy(solution, warmStart);
+        int more = 0;
+        converged = d.krylov(A, solution, b, more);
+        result.iterations += more;
+        iterationsWithThisPreconditioner = more;
+        result.preconditionerRebuilt = true;
     }
-    problem->setProblem();
-
-    auto params = Teuchos::rcp(new Teuchos::ParameterList);
-    params->set("Convergence Tolerance", impl_->tolerance);
-    params->set("Maximum Iterations", impl_->maxIter);
-    params->set("Implicit Residual Scaling", std::string("Norm of RHS"));
-    params->set("Explicit Residual Scaling", std::string("Norm of RHS"));
-    static const std::map<std::string, std::string> belosName{
-        {"CG", "PSEUDOBLOCK CG"}, {"GMRES", "PSEUDOBLOCK GMRES"}, {"BiCGStab", "BICGSTAB"}};
-    if (impl_->solverName == "GMRES")
+    result.preconditionerAge = d.preconditionerAge;
+    if (d.preconditionerAge == 0)
     {
-        params->set("Num Blocks", std::min(impl_->maxIter, 100));
+        d.iterationsWhenBuilt = iterationsWithThisPreconditioner;
     }
-    auto solver = impl_->factory.create(belosName.at(impl_->solverName), params);
-    solver->setProblem(problem);
-    const Belos::ReturnType status = solver->solve();
-    result.iterations = solver->getNumIters();
+    d.rebuildNext = d.preconditionerAge > 0
+                    && iterationsWithThisPreconditioner > d.reuseIterationGrowth * std::max(d.iterationsWhenBuilt, 1);
+    ++d.preconditionerAge;
     result.finalResidual = residualNorm(solution) / bNorm;
     // The recursive residual can drift from the true one; judge by the true one, with slack for round-off.
-    result.converged = status == Belos::Converged || result.finalResidual <= 10.0 * impl_->tolerance;
+    result.converged = converged || result.finalResidual <= 10.0 * d.tolerance;
     result.solveSeconds = secondsSince(solveStart);
 
     auto xView = solution.getData(0);

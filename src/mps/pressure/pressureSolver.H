@@ -18,6 +18,15 @@ Description
               type: RELAXATION      # none | RELAXATION | CHEBYSHEV | RILUK | ILUT | MueLu
               parameters:           # handed to Ifpack2 / MueLu as they are
                 "relaxation: type": Symmetric Gauss-Seidel
+              reuse:                # keep the preconditioner while the rows are the same particles
+                maxSteps: 0         # solves one preconditioner serves (0: a new one every solve)
+                iterationGrowth: 1.5  # build a new one after a solve that took this many times
+                                    # the iterations of the solve it was built for
+
+    A kept preconditioner was built from an earlier matrix: it is still a fixed
+    symmetric positive definite operator, so CG converges with it; a solve that
+    fails with it is repeated once with a new one. The rows stay the same while
+    the particles keep their order (see poissonSystem).
 
     parallelSession owns MPI and Kokkos (a Tpetra::ScopeGuard) for the
     lifetime of a program that solves.
@@ -53,6 +62,10 @@ struct solveResult
     scalar finalResidual = 0.0;
     int iterations = 0;
     bool converged = true;
+    //- Solves the preconditioner had served before this one (0: built for this solve)
+    int preconditionerAge = 0;
+    //- A kept preconditioner failed to converge and was built again for this solve
+    bool preconditionerRebuilt = false;
     //- Wall time of matrix set-up + preconditioner construction, and of the Krylov solve [s]
     double setupSeconds = 0.0;
     double solveSeconds = 0.0;

@@ -1,0 +1,13 @@
+# mpsBenchmark -solution: CG + MueLu smoothed aggregation, Chebyshev smoother, kept for up to 20 steps
+solvers:
+  p:
+    solver: CG
+    tolerance: 1e-8
+    maxIter: 2000
+    preconditioner:
+      type: MueLu
+      parameters:
+        "multigrid algorithm": sa
+        "smoother: type": CHEBYSHEV
+        "coarse: max size": 500
+      reuse: {maxSteps: 20, iterationGrowth: 1.5}
