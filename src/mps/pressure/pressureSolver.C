@@ -167,7 +167,7 @@ pressureSolver::pressureSolver(const dictionary& solution) : impl_(std::make_uni
     }
     const dictionary pc = p.subDictOrEmpty("preconditioner");
     impl_->preconditionerType =
-        pc.getChoice("type", {"none", "RELAXATION", "CHEBYSHEV", "RILUK", "ILUT", "MueLu"}, "RELAXATION");
+        pc.getChoice("type", {"none", "RELAXATION", "CHEBYSHEV", "RILUK", "ILUT", "MueLu"}, "MueLu");
     if (pc.found("parameters"))
     {
         const dictionary params = pc.subDict("parameters");
@@ -176,6 +176,13 @@ pressureSolver::pressureSolver(const dictionary& solution) : impl_(std::make_uni
     else if (impl_->preconditionerType == "RELAXATION")
     {
         impl_->preconditionerParameters->set("relaxation: type", std::string("Symmetric Gauss-Seidel"));
+    }
+    else if (impl_->preconditionerType == "MueLu")
+    {
+        // The fastest MueLu set-up measured on the dam break (doc/benchmarks.md).
+        impl_->preconditionerParameters->set("multigrid algorithm", std::string("sa"));
+        impl_->preconditionerParameters->set("smoother: type", std::string("CHEBYSHEV"));
+        impl_->preconditionerParameters->set("coarse: max size", 500);
     }
     const dictionary reuse = pc.subDictOrEmpty("reuse");
     impl_->reuseMaxSteps = reuse.getOrDefault<int>("maxSteps", 0);

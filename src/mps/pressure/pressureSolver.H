@@ -15,9 +15,11 @@ Description
             tolerance: 1e-8         # on |b - A x| / |b|
             maxIter: 1000
             preconditioner:
-              type: RELAXATION      # none | RELAXATION | CHEBYSHEV | RILUK | ILUT | MueLu
-              parameters:           # handed to Ifpack2 / MueLu as they are
-                "relaxation: type": Symmetric Gauss-Seidel
+              type: MueLu           # none | RELAXATION | CHEBYSHEV | RILUK | ILUT | MueLu
+              parameters:           # handed to Ifpack2 / MueLu as they are; without them MueLu gets
+                "multigrid algorithm": sa   # these three, RELAXATION symmetric Gauss-Seidel
+                "smoother: type": CHEBYSHEV
+                "coarse: max size": 500
               reuse:                # keep the preconditioner while the rows are the same particles
                 maxSteps: 0         # solves one preconditioner serves (0: a new one every solve)
                 iterationGrowth: 1.5  # build a new one after a solve that took this many times
