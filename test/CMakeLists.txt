@@ -54,11 +54,15 @@ tutorial_test(damBreak damBreak front
   COMMAND damBreakFront ${runs}/damBreak ${CMAKE_CURRENT_SOURCE_DIR}/data/koshizuka_oka_1996_front.csv 0.175 0.10)
 tutorial_test(hydrostatic hydrostatic pressure COMMAND hydrostaticPressure ${runs}/hydrostatic 1.0 0.05)
 
-regression_test(restart ${scripts}/restart.sh ${tutorials}/damBreak ${runs}/restart $<TARGET_FILE:compareStates> 0.05 0.1)
+regression_test(restart ${scripts}/restart.sh ${tutorials}/damBreak ${runs}/restart $<TARGET_FILE:compareStates> 0.05 0.1
+  mpsSolution.maxSteps 0)
 regression_test(badInput ${scripts}/badInput.sh ${tutorials}/damBreak ${runs}/badInput)
 regression_test(blowUp ${scripts}/blowUp.sh ${tutorials}/hydrostatic ${runs}/blowUp)
 regression_test(threads ${scripts}/threads.sh ${tutorials}/squareDroplet ${runs}/threads
   $<TARGET_FILE:compareStates> 0.0015)
+# The same with the dam break's MueLu preconditioner kept across steps.
+regression_test(threadsDamBreak ${scripts}/threads.sh ${tutorials}/damBreak ${runs}/threadsDamBreak
+  $<TARGET_FILE:compareStates> 0.05)
 
 # Free-surface criteria and surface tension (doc/surfaceTension.md); each drop also runs without
 # surface tension as a control.

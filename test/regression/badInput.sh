@@ -26,7 +26,7 @@ expectError system/controlDict 's/^endTime:.*/endTime: soon/' "system/controlDic
 expectError system/controlDict 's/^endTime:.*/endTime: [1/' "system/controlDict:[0-9]+:[0-9]+: YAML syntax error"
 expectError system/controlDict 's/^stopAt:.*/stopAt: endtime/' "system/controlDict:[0-9]+:[0-9]+: .*'stopAt'.*endTime"
 expectError system/mpsSchemes 's/laplacian: 3.1/laplacien: 3.1/' "system/mpsSchemes:[0-9]+:[0-9]+: unknown keyword 'laplacien'.*'laplacian'"
-expectError system/mpsSolution 's/type: RELAXATION/type: ILU/' "system/mpsSolution:[0-9]+:[0-9]+: .*'type'.*ILUT"
+expectError system/mpsSolution 's/type: MueLu/type: ILU/' "system/mpsSolution:[0-9]+:[0-9]+: .*'type'.*ILUT"
 expectError constant/transportProperties 's/^rho:.*/rho: -1/' "constant/transportProperties:[0-9]+:[0-9]+: .*rho"
 expectError constant/g 's/.*//' "constant/g"
 expectError system/mpsSchemes delete "system/mpsSchemes: cannot open"

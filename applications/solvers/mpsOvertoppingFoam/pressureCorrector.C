@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <sstream>
 
 using namespace mps;
 
@@ -32,7 +33,17 @@ void mpsSolver::pressureCorrector()
     std::vector<scalar> p(system.size());
     for (std::size_t r = 0; r < system.size(); ++r)
         p[r] = system.dirichlet[r] ? 0.0 : particles_.pressure[system.particleOf[r]];
-    const pressure::solveResult result = pressureSolver_->solve(system, p);
+    pressure::solveResult result;
+    try
+    {
+        result = pressureSolver_->solve(system, p);
+    }
+    catch (const std::runtime_error& e)
+    {
+        std::ostringstream os;
+        os << "the pressure solve failed at time " << time_ << " (" << system.unknowns() << " unknowns): " << e.what();
+        throw blowUp(os.str());
+    }
     timers_.add(phaseTimers::preconditioner, result.setupSeconds);
     timers_.add(phaseTimers::solve, result.solveSeconds);
 

@@ -13,7 +13,9 @@
 #include <Tpetra_CrsMatrix.hpp>
 #include <Tpetra_MultiVector.hpp>
 
+#include <cctype>
 #include <chrono>
+#include <stdexcept>
 #include <cmath>
 
 namespace mps::pressure
@@ -98,9 +100,11 @@ struct pressureSolver::impl
     bool rebuildNext = true;
 
     Teuchos::RCP<operatorType> buildPreconditioner(const Teuchos::RCP<matrixType>& A) const;
-    //- Belos solve of A x = b, preconditioned by M if there is one; returns converged, sets iterations
+    //- Belos solve of A x = b, preconditioned by M if there is one; returns converged, sets
+    //  iterations. A breakdown (CG meeting a preconditioner that is not positive definite) is not
+    //  converged, with its message in `failure`.
     bool krylov(const Teuchos::RCP<matrixType>& A, multiVectorType& x, const multiVectorType& b,
-                int& iterations);
+                int& iterations, std::string& failure);
 };
 
 Teuchos::RCP<operatorType> pressureSolver::impl::buildPreconditioner(const Teuchos::RCP<matrixType>& A) const
@@ -120,7 +124,7 @@ Teuchos::RCP<operatorType> pressureSolver::impl::buildPreconditioner(const Teuch
 }
 
 bool pressureSolver::impl::krylov(const Teuchos::RCP<matrixType>& A, multiVectorType& x, const multiVectorType& b,
-                                  int& iterations)
+                                  int& iterations, std::string& failure)
 {
     auto problem = Teuchos::rcp(new Belos::LinearProblem<scalar, multiVectorType, operatorType>(
         A, Teuchos::rcpFromRef(x), Teuchos::rcpFromRef(b)));
@@ -145,9 +149,22 @@ bool pressureSolver::impl::krylov(const Teuchos::RCP<matrixType>& A, multiVector
     }
     auto solver = factory.create(belosName.at(solverName), params);
     solver->setProblem(problem);
-    const Belos::ReturnType status = solver->solve();
-    iterations = solver->getNumIters();
-    return status == Belos::Converged;
+    try
+    {
+        const Belos::ReturnType status = solver->solve();
+        iterations = solver->getNumIters();
+        return status == Belos::Converged;
+    }
+    catch (const std::exception& e)
+    {
+        iterations = solver->getNumIters();
+        const std::string what = e.what();
+        // Belos prefixes its source location and throw count; keep the sentence.
+        const auto sentence = what.find("Belos::");
+        failure = sentence == std::string::npos ? what : what.substr(sentence);
+        while (!failure.empty() && std::isspace(static_cast<unsigned char>(failure.back()))) failure.pop_back();
+        return false;
+    }
 }
 
 pressureSolver::pressureSolver(const dictionary& solution) : impl_(std::make_unique<impl>())
@@ -179,9 +196,13 @@ pressureSolver::pressureSolver(const dictionary& solution) : impl_(std::make_uni
     }
     else if (impl_->preconditionerType == "MueLu")
     {
-        // The fastest MueLu set-up measured on the dam break (doc/benchmarks.md).
+        // Measured on the dam break (doc/benchmarks.md). The smoother is symmetric Gauss-Seidel, not
+        // Chebyshev: with Chebyshev's estimated eigenvalue bound the V-cycle was at times not
+        // positive definite and CG broke down (hydrostatic tank, t = 0.75 s).
         impl_->preconditionerParameters->set("multigrid algorithm", std::string("sa"));
-        impl_->preconditionerParameters->set("smoother: type", std::string("CHEBYSHEV"));
+        impl_->preconditionerParameters->set("smoother: type", std::string("RELAXATION"));
+        impl_->preconditionerParameters->sublist("smoother: params")
+            .set("relaxation: type", std::string("Symmetric Gauss-Seidel"));
         impl_->preconditionerParameters->set("coarse: max size", 500);
     }
     const dictionary reuse = pc.subDictOrEmpty("reuse");
@@ -294,8 +315,15 @@ solveResult pressureSolver::solve(const poissonSystem& system, std::vector<scala
 
     const auto solveStart = std::chrono::steady_clock::now();
     multiVectorType warmStart(solution, Teuchos::Copy);
-    bool converged = d.krylov(A, solution, b, result.iterations);
+    std::string failure;
+    bool converged = d.krylov(A, solution, b, result.iterations, failure);
     int iterationsWithThisPreconditioner = result.iterations;
+    if (!failure.empty() && !keep)
+    {
+        throw std::runtime_error(d.solverName + " + " + d.preconditionerType + " broke down with a new preconditioner: "
+                                 + failure + " (a preconditioner that is not positive definite; choose another one "
+                                 "in system/mpsSolution)");
+    }
     if (!converged && keep)
     {
         // A kept preconditioner that no longer does: start again with a new one.
@@ -306,7 +334,13 @@ solveResult pressureSolver::solve(const poissonSystem& system, std::vector<scala
         result.setupSeconds += secondsSince(rebuildStart);
         Tpetra::deep_copy(solution, warmStart);
         int more = 0;
-        converged = d.krylov(A, solution, b, more);
+        failure.clear();
+        converged = d.krylov(A, solution, b, more, failure);
+        if (!failure.empty())
+        {
+            throw std::runtime_error(d.solverName + " + " + d.preconditionerType
+                                     + " broke down with a kept and with a new preconditioner: " + failure);
+        }
         result.iterations += more;
         iterationsWithThisPreconditioner = more;
         result.preconditionerRebuilt = true;

@@ -17,8 +17,9 @@ Description
             preconditioner:
               type: MueLu           # none | RELAXATION | CHEBYSHEV | RILUK | ILUT | MueLu
               parameters:           # handed to Ifpack2 / MueLu as they are; without them MueLu gets
-                "multigrid algorithm": sa   # these three, RELAXATION symmetric Gauss-Seidel
-                "smoother: type": CHEBYSHEV
+                "multigrid algorithm": sa   # these, RELAXATION symmetric Gauss-Seidel
+                "smoother: type": RELAXATION
+                "smoother: params": {"relaxation: type": Symmetric Gauss-Seidel}
                 "coarse: max size": 500
               reuse:                # keep the preconditioner while the rows are the same particles
                 maxSteps: 0         # solves one preconditioner serves (0: a new one every solve)
@@ -27,7 +28,8 @@ Description
 
     A kept preconditioner was built from an earlier matrix: it is still a fixed
     symmetric positive definite operator, so CG converges with it; a solve that
-    fails with it is repeated once with a new one. The rows stay the same while
+    fails with it is repeated once with a new one. A Krylov breakdown with a
+    new preconditioner throws std::runtime_error naming it. The rows stay the same while
     the particles keep their order (see poissonSystem).
 
     parallelSession owns MPI and Kokkos (a Tpetra::ScopeGuard) for the
