@@ -92,16 +92,21 @@ poissonSystem assemble(const particles& p, const neighbourList& list, const kern
     for (std::size_t i = 0; i < n; ++i) dirichlet[i] = carriesPressure(i) && isDirichletCandidate(i);
     disjointSets clusters(n);
     std::vector<std::uint8_t> touchesDirichlet(n, 0);
+    // Serial (union-find): each unknown pair is joined once (j > i), and the distance test of a
+    // Dirichlet neighbour stops at the first one that couples.
     for (std::size_t i = 0; i < n; ++i)
     {
         if (!carriesPressure(i) || dirichlet[i]) continue;
         for (const std::int32_t j : list.neighbours(i))
         {
-            if (!couples(i, j)) continue;
             if (dirichlet[j])
-                touchesDirichlet[i] = 1;
-            else
+            {
+                if (!touchesDirichlet[i] && couples(i, j)) touchesDirichlet[i] = 1;
+            }
+            else if (static_cast<std::size_t>(j) > i && couples(i, j))
+            {
                 clusters.join(static_cast<std::int32_t>(i), j);
+            }
         }
     }
     std::vector<std::uint8_t> clusterGrounded(n, 0);

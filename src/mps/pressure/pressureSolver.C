@@ -249,6 +249,11 @@ solveResult pressureSolver::solve(const poissonSystem& system, std::vector<scala
         d.rebuildNext = true;
     }
     const auto& map = d.map;
+    const bool keep = d.reuseMaxSteps > 0 && !d.rebuildNext && !d.M.is_null() && d.preconditionerAge < d.reuseMaxSteps;
+    if (!keep)
+    {
+        d.M = Teuchos::null; // the old one (and the matrix it holds) goes before the new matrix is built
+    }
 
     // The compressed rows go into the Kokkos views Tpetra keeps (one copy, no per-entry insertion).
     using graphType = matrixType::local_graph_device_type;
@@ -304,10 +309,8 @@ solveResult pressureSolver::solve(const poissonSystem& system, std::vector<scala
         return result;
     }
 
-    const bool keep = d.reuseMaxSteps > 0 && !d.rebuildNext && !d.M.is_null() && d.preconditionerAge < d.reuseMaxSteps;
     if (!keep)
     {
-        d.M = Teuchos::null; // the old one goes before the new one is built: less peak memory
         d.M = d.buildPreconditioner(A);
         d.preconditionerAge = 0;
     }
