@@ -90,8 +90,9 @@ TEST(poissonSystem, blockWithSurfaceRing)
         }
         EXPECT_NEAR(a.entries.at({static_cast<int>(r), static_cast<int>(r)}), c * sumW + alpha, 1e-9 * c * sumW);
         EXPECT_GE(a.entries.at({static_cast<int>(r), static_cast<int>(r)}) + offDiagonal, alpha * (1 - 1e-12));
-        const double expectedRhs = a.system.dirichlet[r] ? 0.0
-                                   : s.relaxation * rho / (dt * dt) * (p.numberDensity[i] / disc.numberDensity.n0 - 1.0);
+        const double expectedRhs =
+            a.system.dirichlet[r] ? 0.0
+                                  : s.relaxation * rho / (dt * dt) * (p.numberDensity[i] / disc.numberDensity.n0 - 1.0);
         EXPECT_NEAR(a.system.rhs[r], expectedRhs, 1e-9 * std::abs(expectedRhs));
     }
 }

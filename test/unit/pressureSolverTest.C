@@ -23,8 +23,7 @@ pressure::poissonSystem hydrostaticLikeSystem(neighbourList& list, double drift 
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         p.freeSurface[i] = i / 30 == 19 || (i / 30 == 18 && static_cast<int>(i % 30) < extraSurface);
-        p.numberDensity[i] =
-            disc.numberDensity.n0 * (1.0 + 0.01 * std::sin(0.37 * static_cast<double>(i) + drift));
+        p.numberDensity[i] = disc.numberDensity.n0 * (1.0 + 0.01 * std::sin(0.37 * static_cast<double>(i) + drift));
         p.position[i].y() += 0.05 * l0 * drift * std::sin(0.11 * static_cast<double>(i));
     }
     list.build(p.position, disc.largestRadius());
@@ -109,7 +108,8 @@ TEST(pressureSolver, keepsThePreconditionerWhileTheRowsAreTheSameParticles)
     {
         pressure::pressureSolver s(dictionary::parse(
             "solvers:\n  p:\n    solver: CG\n    tolerance: 1e-10\n    maxIter: 2000\n    preconditioner:\n"
-            "      type: " + type + "\n      reuse: {maxSteps: 3, iterationGrowth: 100}\n",
+            "      type: "
+                + type + "\n      reuse: {maxSteps: 3, iterationGrowth: 100}\n",
             "mpsSolution"));
         std::vector<int> ages;
         for (int step = 0; step < 5; ++step)
@@ -135,8 +135,8 @@ TEST(pressureSolver, keepsThePreconditionerWhileTheRowsAreTheSameParticles)
 
 TEST(pressureSolver, rejectsANegativeReuseCount)
 {
-    EXPECT_THROW(pressure::pressureSolver(dictionary::parse(
-                     "solvers:\n  p:\n    preconditioner:\n      type: MueLu\n      reuse: {maxSteps: -1}\n",
-                     "mpsSolution")),
-                 inputError);
+    EXPECT_THROW(
+        pressure::pressureSolver(dictionary::parse(
+            "solvers:\n  p:\n    preconditioner:\n      type: MueLu\n      reuse: {maxSteps: -1}\n", "mpsSolution")),
+        inputError);
 }

@@ -79,8 +79,7 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
     if (!(skin_ >= 0.0 && skin_ <= disc_.l0 * 2.0))
         search.fail("skin", "keyword 'skin': expected a value in [0, 2] [l0]");
     sortInterval_ = search.getOrDefault<int>("sortInterval", 20);
-    if (sortInterval_ < 1)
-        search.fail("sortInterval", "keyword 'sortInterval': expected a number of steps >= 1");
+    if (sortInterval_ < 1) search.fail("sortInterval", "keyword 'sortInterval': expected a number of steps >= 1");
     search.checkUnknownKeys();
     schemes.checkUnknownKeys();
 

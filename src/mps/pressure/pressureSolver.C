@@ -15,8 +15,8 @@
 
 #include <cctype>
 #include <chrono>
-#include <stdexcept>
 #include <cmath>
+#include <stdexcept>
 
 namespace mps::pressure
 {
@@ -103,8 +103,8 @@ struct pressureSolver::impl
     //- Belos solve of A x = b, preconditioned by M if there is one; returns converged, sets
     //  iterations. A breakdown (CG meeting a preconditioner that is not positive definite) is not
     //  converged, with its message in `failure`.
-    bool krylov(const Teuchos::RCP<matrixType>& A, multiVectorType& x, const multiVectorType& b,
-                int& iterations, std::string& failure);
+    bool krylov(const Teuchos::RCP<matrixType>& A, multiVectorType& x, const multiVectorType& b, int& iterations,
+                std::string& failure);
 };
 
 Teuchos::RCP<operatorType> pressureSolver::impl::buildPreconditioner(const Teuchos::RCP<matrixType>& A) const
@@ -323,9 +323,10 @@ solveResult pressureSolver::solve(const poissonSystem& system, std::vector<scala
     int iterationsWithThisPreconditioner = result.iterations;
     if (!failure.empty() && !keep)
     {
-        throw std::runtime_error(d.solverName + " + " + d.preconditionerType + " broke down with a new preconditioner: "
-                                 + failure + " (a preconditioner that is not positive definite; choose another one "
-                                 "in system/mpsSolution)");
+        throw std::runtime_error(d.solverName + " + " + d.preconditionerType
+                                 + " broke down with a new preconditioner: " + failure
+                                 + " (a preconditioner that is not positive definite; choose another one "
+                                   "in system/mpsSolution)");
     }
     if (!converged && keep)
     {
