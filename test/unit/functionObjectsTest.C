@@ -1,5 +1,6 @@
 // Function objects on synthetic particle motions: overtopping volume exact, splash-back counted once,
-// restart history; wave gauge height; pressure probes.
+// restart history; wave gauge height; pressure probes; incompressibility error and water volume.
+#include "functionObjects/incompressibility.H"
 #include "functionObjects/overtopping.H"
 #include "functionObjects/pressureProbes.H"
 #include "functionObjects/waveGauges.H"
@@ -132,4 +133,63 @@ TEST(pressureProbes, interpolatesALinearField)
     for (std::size_t i = 0; i < p.size(); ++i) p.pressure[i] = 1000.0 * (0.2 - p.position[i].y());
     EXPECT_NEAR(functionObjects::pressureProbes::sample(p, vector(0.105, 0.105), 2.1 * l0), 1000.0 * 0.095, 1e-9);
     EXPECT_TRUE(std::isnan(functionObjects::pressureProbes::sample(p, vector(5, 5), 2.1 * l0)));
+}
+
+// Interior particles 1 % compressed, surface particles far below n0 (geometry, not compression):
+// the error is 1 % everywhere it is judged, and the volume N l0^2 n0 / <n*> is 1/1.01 of the start.
+// One particle fewer than at the start shows as 1/N less water.
+TEST(incompressibility, errorAndVolumeOverInteriorFluid)
+{
+    const double n0 = 6.54;
+    particles p = test::squareLattice(6, 6, l0);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const bool edge = i % 6 == 0 || i % 6 == 5 || i / 6 == 0 || i / 6 == 5;
+        p.freeSurface[i] = edge;
+        p.numberDensity[i] = edge ? 0.6 * n0 : (i % 2 ? 1.01 : 0.99) * n0;
+    }
+    const auto f = functionObjects::incompressibility::measure(p, n0, 36);
+    EXPECT_EQ(f.interior, 16u);
+    EXPECT_NEAR(f.meanError, 0.01, 1e-12);
+    EXPECT_NEAR(f.maxError, 0.01, 1e-12);
+    EXPECT_NEAR(f.volumeChange, 0.0, 1e-12) << "the mean of 0.99 and 1.01 n0 is n0";
+    for (std::size_t i = 0; i < p.size(); ++i)
+        if (!p.freeSurface[i]) p.numberDensity[i] = 1.01 * n0;
+    EXPECT_NEAR(functionObjects::incompressibility::measure(p, n0, 36).volumeChange, 1.0 / 1.01 - 1.0, 1e-12);
+    EXPECT_NEAR(functionObjects::incompressibility::measure(p, n0, 37).volumeChange, 36.0 / 37.0 / 1.01 - 1.0,
+                1e-12);
+    p.type[7] = particleType::wall; // walls are not water
+    EXPECT_EQ(functionObjects::incompressibility::measure(p, n0, 36).interior, 15u);
+}
+
+// The log: a NaN row for the starting state (no n* yet), then one row per step; the start count
+// survives a restart.
+TEST(incompressibility, logAndRestart)
+{
+    const auto dir = std::filesystem::temp_directory_path() / "mpsIncompressibilityTest";
+    std::filesystem::remove_all(dir);
+    const auto controlDict = dictionary::parse("functions:\n  incompressibility: {type: incompressibility}\n",
+                                               "controlDict");
+    auto objects = functionObject::New(controlDict, {dir, "0", l0, 2.1 * l0, 6.54});
+    ASSERT_EQ(objects.size(), 1u);
+    particles p = test::squareLattice(4, 4, l0);
+    for (auto& n : p.numberDensity) n = 6.54 * 1.02;
+    for (int step = 0; step <= 2; ++step) objects[0]->execute(p, 0.1 * step, step ? 0.1 : 0.0);
+    EXPECT_EQ(objects[0]->state(), "startFluidParticles: 16");
+    std::ifstream in(dir / "postProcessing/incompressibility/0/incompressibility.dat");
+    std::string line;
+    std::vector<std::string> rows;
+    while (std::getline(in, line))
+        if (line[0] != '#') rows.push_back(line);
+    ASSERT_EQ(rows.size(), 3u);
+    EXPECT_NE(rows[0].find("nan"), std::string::npos) << rows[0];
+    double t, mean, max, interior, volume;
+    std::istringstream(rows[2]) >> t >> mean >> max >> interior >> volume;
+    EXPECT_NEAR(mean, 0.02, 1e-9);
+    EXPECT_EQ(interior, 16);
+    EXPECT_NEAR(volume, 1.0 / 1.02 - 1.0, 1e-9);
+
+    auto restarted = functionObject::New(controlDict, {dir, "0.2", l0, 2.1 * l0, 6.54});
+    restarted[0]->restoreState(dictionary::parse("startFluidParticles: 20\n", "state"));
+    EXPECT_EQ(restarted[0]->state(), "startFluidParticles: 20");
 }

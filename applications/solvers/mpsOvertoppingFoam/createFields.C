@@ -1,7 +1,9 @@
 #include "mpsSolver.H"
 
+#include "functionObjects/incompressibility.H"
 #include "io/dictionary.H"
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -101,8 +103,16 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
     }
 
     // Function objects, continuing their history on a restart.
-    functionObjects_ = functionObject::New(dictionary::read(caseDir_, "system/controlDict"),
-                                           {caseDir_, start->name, disc_.l0, disc_.reGradient});
+    const functionObjectContext context{caseDir_, start->name, disc_.l0, disc_.reGradient, disc_.numberDensity.n0};
+    functionObjects_ = functionObject::New(dictionary::read(caseDir_, "system/controlDict"), context);
+    // Every run logs its incompressibility error, unless the case has its own entry of that name.
+    if (std::none_of(functionObjects_.begin(), functionObjects_.end(),
+                     [](const auto& f) { return f->name() == "incompressibility"; }))
+    {
+        functionObjects_.push_back(std::make_unique<functionObjects::incompressibility>(
+            "incompressibility", dictionary::parse("type: incompressibility\n", "incompressibility (default)"),
+            context));
+    }
     if (!functionObjects_.empty() && std::filesystem::exists(caseDir_ / start->name / "uniform/functionObjects"))
     {
         const dictionary history = dictionary::read(caseDir_, start->name + "/uniform/functionObjects");

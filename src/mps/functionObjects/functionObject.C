@@ -1,5 +1,6 @@
 #include "functionObjects/functionObject.H"
 
+#include "functionObjects/incompressibility.H"
 #include "functionObjects/overtopping.H"
 #include "functionObjects/pressureProbes.H"
 #include "functionObjects/waveGauges.H"
@@ -37,11 +38,13 @@ std::vector<std::unique_ptr<functionObject>> functionObject::New(const dictionar
     for (const std::string& name : functions.keys())
     {
         const dictionary d = functions.subDict(name);
-        const std::string type = d.getChoice("type", {"overtopping", "waveGauges", "pressureProbes"});
+        const std::string type = d.getChoice("type", {"overtopping", "waveGauges", "pressureProbes", "incompressibility"});
         if (type == "overtopping")
             list.push_back(std::make_unique<functionObjects::overtopping>(name, d, context));
         else if (type == "waveGauges")
             list.push_back(std::make_unique<functionObjects::waveGauges>(name, d, context));
+        else if (type == "incompressibility")
+            list.push_back(std::make_unique<functionObjects::incompressibility>(name, d, context));
         else
             list.push_back(std::make_unique<functionObjects::pressureProbes>(name, d, context));
         d.checkUnknownKeys();

@@ -10,7 +10,7 @@ Description
 
         functions:
           overtopping:                 # the name: postProcessing/overtopping/...
-            type: overtopping          # overtopping | waveGauges | pressureProbes
+            type: overtopping          # overtopping | waveGauges | pressureProbes | incompressibility
             writeControl: timeStep     # timeStep (default) | runTime | adjustableRunTime
             writeInterval: 1           # steps, or seconds for runTime
             ...                        # the entries of the type
@@ -45,6 +45,8 @@ struct functionObjectContext
     scalar l0 = 0.0;
     //- Radius of the pressure gradient, for interpolation [m]
     scalar radius = 0.0;
+    //- Number density of the full lattice, n0 of the number-density radius [-]
+    scalar n0 = 0.0;
 };
 
 class functionObject
