@@ -100,6 +100,20 @@ struct pressureSolver::impl
     bool rebuildNext = true;
 
     Teuchos::RCP<operatorType> buildPreconditioner(const Teuchos::RCP<matrixType>& A) const;
+    //- Replace M by one built from A (the old one goes first: less peak memory)
+    void newPreconditioner(const Teuchos::RCP<matrixType>& A)
+    {
+        M = Teuchos::null;
+        M = buildPreconditioner(A);
+        preconditionerAge = 0;
+    }
+    //- The error of a Krylov breakdown that a new preconditioner did not cure
+    std::runtime_error breakdown(const std::string& when, const std::string& failure) const
+    {
+        return std::runtime_error(solverName + " + " + preconditionerType + " broke down " + when + ": " + failure
+                                  + " (a preconditioner that is not positive definite; choose another one in "
+                                    "system/mpsSolution)");
+    }
     //- Belos solve of A x = b, preconditioned by M if there is one; returns converged, sets
     //  iterations. A breakdown (CG meeting a preconditioner that is not positive definite) is not
     //  converged, with its message in `failure`.
@@ -311,8 +325,7 @@ solveResult pressureSolver::solve(const poissonSystem& system, std::vector<scala
 
     if (!keep)
     {
-        d.M = d.buildPreconditioner(A);
-        d.preconditionerAge = 0;
+        d.newPreconditioner(A);
     }
     result.setupSeconds = secondsSince(setupStart);
 
@@ -323,18 +336,13 @@ solveResult pressureSolver::solve(const poissonSystem& system, std::vector<scala
     int iterationsWithThisPreconditioner = result.iterations;
     if (!failure.empty() && !keep)
     {
-        throw std::runtime_error(d.solverName + " + " + d.preconditionerType
-                                 + " broke down with a new preconditioner: " + failure
-                                 + " (a preconditioner that is not positive definite; choose another one "
-                                   "in system/mpsSolution)");
+        throw d.breakdown("with a new preconditioner", failure);
     }
     if (!converged && keep)
     {
         // A kept preconditioner that no longer does: start again with a new one.
         const auto rebuildStart = std::chrono::steady_clock::now();
-        d.M = Teuchos::null;
-        d.M = d.buildPreconditioner(A);
-        d.preconditionerAge = 0;
+        d.newPreconditioner(A);
         result.setupSeconds += secondsSince(rebuildStart);
         Tpetra::deep_copy(solution, warmStart);
         int more = 0;
@@ -342,8 +350,7 @@ solveResult pressureSolver::solve(const poissonSystem& system, std::vector<scala
         converged = d.krylov(A, solution, b, more, failure);
         if (!failure.empty())
         {
-            throw std::runtime_error(d.solverName + " + " + d.preconditionerType
-                                     + " broke down with a kept and with a new preconditioner: " + failure);
+            throw d.breakdown("with a kept and with a new preconditioner", failure);
         }
         result.iterations += more;
         iterationsWithThisPreconditioner = more;
