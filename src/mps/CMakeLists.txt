@@ -19,6 +19,7 @@ add_library(mpsCore
   functionObjects/overtopping.C
   functionObjects/waveGauges.C
   functionObjects/pressureProbes.C
+  functionObjects/energy.C
   functionObjects/incompressibility.C
   pressure/poissonSystem.C
   boundary/particleGenerator/particleGenerator.C

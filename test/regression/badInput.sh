@@ -25,6 +25,10 @@ expectError system/controlDict 's/^maxCo:/maxC0:/' "system/controlDict:[0-9]+:1:
 expectError system/controlDict 's/^endTime:.*/endTime: soon/' "system/controlDict:[0-9]+:10: keyword 'endTime': expected a number, found 'soon'"
 expectError system/controlDict 's/^endTime:.*/endTime: [1/' "system/controlDict:[0-9]+:[0-9]+: YAML syntax error"
 expectError system/controlDict 's/^stopAt:.*/stopAt: endtime/' "system/controlDict:[0-9]+:[0-9]+: .*'stopAt'.*endTime"
+expectError system/controlDict 's/^adjustTimeStep:.*/adjustTimeStep: false/; s/^deltaT:.*/deltaT: 0.01/' \
+    "system/controlDict:[0-9]+:[0-9]+: keyword 'deltaT': 0.01 s exceeds the Courant limit [0-9.e-]+ s .*adjustTimeStep: true"
+expectError system/controlDict 's/^maxAccelerationNumber:.*//; s/^maxCo:.*/maxCo: 0.2\nmaxAccelerationNumber: 0/' \
+    "system/controlDict:[0-9]+:[0-9]+: keyword 'maxAccelerationNumber': expected a value in \(0, 1\]"
 expectError system/mpsSchemes 's/laplacian: 3.1/laplacien: 3.1/' "system/mpsSchemes:[0-9]+:[0-9]+: unknown keyword 'laplacien'.*'laplacian'"
 expectError system/mpsSolution 's/type: MueLu/type: ILU/' "system/mpsSolution:[0-9]+:[0-9]+: .*'type'.*ILUT"
 expectError constant/transportProperties 's/^rho:.*/rho: -1/' "constant/transportProperties:[0-9]+:[0-9]+: .*rho"

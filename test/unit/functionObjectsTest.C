@@ -1,5 +1,7 @@
 // Function objects on synthetic particle motions: overtopping volume exact, splash-back counted once,
-// restart history; wave gauge height; pressure probes; incompressibility error and water volume.
+// restart history; wave gauge height; pressure probes; incompressibility error and water volume;
+// mechanical energy.
+#include "functionObjects/energy.H"
 #include "functionObjects/incompressibility.H"
 #include "functionObjects/overtopping.H"
 #include "functionObjects/pressureProbes.H"
@@ -156,8 +158,7 @@ TEST(incompressibility, errorAndVolumeOverInteriorFluid)
     for (std::size_t i = 0; i < p.size(); ++i)
         if (!p.freeSurface[i]) p.numberDensity[i] = 1.01 * n0;
     EXPECT_NEAR(functionObjects::incompressibility::measure(p, n0, 36).volumeChange, 1.0 / 1.01 - 1.0, 1e-12);
-    EXPECT_NEAR(functionObjects::incompressibility::measure(p, n0, 37).volumeChange, 36.0 / 37.0 / 1.01 - 1.0,
-                1e-12);
+    EXPECT_NEAR(functionObjects::incompressibility::measure(p, n0, 37).volumeChange, 36.0 / 37.0 / 1.01 - 1.0, 1e-12);
     p.type[7] = particleType::wall; // walls are not water
     EXPECT_EQ(functionObjects::incompressibility::measure(p, n0, 36).interior, 15u);
 }
@@ -168,8 +169,8 @@ TEST(incompressibility, logAndRestart)
 {
     const auto dir = std::filesystem::temp_directory_path() / "mpsIncompressibilityTest";
     std::filesystem::remove_all(dir);
-    const auto controlDict = dictionary::parse("functions:\n  incompressibility: {type: incompressibility}\n",
-                                               "controlDict");
+    const auto controlDict =
+        dictionary::parse("functions:\n  incompressibility: {type: incompressibility}\n", "controlDict");
     auto objects = functionObject::New(controlDict, {dir, "0", l0, 2.1 * l0, 6.54});
     ASSERT_EQ(objects.size(), 1u);
     particles p = test::squareLattice(4, 4, l0);
@@ -192,4 +193,57 @@ TEST(incompressibility, logAndRestart)
     auto restarted = functionObject::New(controlDict, {dir, "0.2", l0, 2.1 * l0, 6.54});
     restarted[0]->restoreState(dictionary::parse("startFluidParticles: 20\n", "state"));
     EXPECT_EQ(restarted[0]->state(), "startFluidParticles: 20");
+}
+
+// Energy of a known state: 16 particles of m = rho l0^2 at rest on a lattice from y = 0 (lattice
+// rows at 0, l0, 2 l0, 3 l0), then all moving at 2 m/s; walls carry none.
+TEST(energy, kineticAndPotentialOfFluidParticles)
+{
+    const double rho = 1000.0, m = rho * l0 * l0;
+    const vector g(0.0, -9.81);
+    particles p = test::squareLattice(4, 4, l0);
+    double heights = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i) heights += p.position[i].y();
+    auto f = functionObjects::energy::measure(p, m, g);
+    EXPECT_DOUBLE_EQ(f.kinetic, 0.0);
+    EXPECT_NEAR(f.potential, m * 9.81 * heights, 1e-12);
+    for (auto& u : p.velocity) u = vector(1.2, -1.6);
+    p.type[0] = particleType::wall;
+    f = functionObjects::energy::measure(p, m, g);
+    EXPECT_NEAR(f.kinetic, 15 * 0.5 * m * 4.0, 1e-12);
+    EXPECT_NEAR(f.potential, m * 9.81 * (heights - p.position[0].y()), 1e-12);
+}
+
+// The change column is against the state the history began with, also after a restart.
+TEST(energy, changeSinceTheStartSurvivesARestart)
+{
+    const auto dir = std::filesystem::temp_directory_path() / "mpsEnergyTest";
+    std::filesystem::remove_all(dir);
+    const auto controlDict = dictionary::parse("functions:\n  energy: {type: energy}\n", "controlDict");
+    const functionObjectContext context{dir, "0", l0, 2.1 * l0, 6.54, 1000.0, vector(0.0, -9.81)};
+    auto objects = functionObject::New(controlDict, context);
+    ASSERT_EQ(objects.size(), 1u);
+    particles p = test::squareLattice(4, 4, l0);
+    objects[0]->execute(p, 0.0, 0.0);
+    for (auto& x : p.position) x.y() -= 0.5; // every particle falls 0.5 m, at rest again
+    objects[0]->execute(p, 0.1, 0.1);
+    const double m = 1000.0 * l0 * l0, drop = -16 * m * 9.81 * 0.5;
+    std::ifstream in(dir / "postProcessing/energy/0/energy.dat");
+    std::string line, last;
+    while (std::getline(in, line))
+        if (line[0] != '#') last = line;
+    double t, kinetic, potential, total, change;
+    std::istringstream(last) >> t >> kinetic >> potential >> total >> change;
+    EXPECT_NEAR(change, drop, 1e-9);
+    EXPECT_NEAR(total, kinetic + potential, 1e-12);
+
+    auto restarted = functionObject::New(controlDict, {dir, "0.1", l0, 2.1 * l0, 6.54, 1000.0, vector(0.0, -9.81)});
+    restarted[0]->restoreState(dictionary::parse(objects[0]->state() + "\n", "state"));
+    restarted[0]->execute(p, 0.1, 0.0);
+    std::ifstream again(dir / "postProcessing/energy/0.1/energy.dat");
+    while (std::getline(again, line))
+        if (line[0] != '#') last = line;
+    std::istringstream(last) >> t >> kinetic >> potential >> total >> change;
+    EXPECT_NEAR(change, drop, 1e-9) << "the restart must measure from the first run's start";
+    std::filesystem::remove_all(dir);
 }

@@ -97,13 +97,14 @@ TEST(timeDirectories, writtenAtomicallyAndListedInOrder)
     for (const double t : {0.0, 0.1, 0.05})
     {
         info.time = t;
-        writeTimeDirectory(dir, timeName(t, 6), p, info, timeState{t, 10, 1e-3, {}});
+        writeTimeDirectory(dir, timeName(t, 6), p, info, timeState{t, 10, 1e-3, 2.5, {}});
     }
     writeTimeSeries(dir);
     const auto times = listTimeDirectories(dir);
     ASSERT_EQ(times.size(), 3u);
     EXPECT_EQ(times[1].name, "0.05");
     EXPECT_EQ(readTimeState(dir, times[2]).index, 10);
+    EXPECT_EQ(readTimeState(dir, times[2]).maxAcceleration, 2.5);
     for (const auto& e : std::filesystem::directory_iterator(dir))
         EXPECT_EQ(e.path().filename().string().find(".writing"), std::string::npos) << "left a temporary";
     EXPECT_TRUE(std::filesystem::exists(dir / "particles.pvd"));

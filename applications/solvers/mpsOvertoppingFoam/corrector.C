@@ -2,6 +2,9 @@
 
 #include "core/parallel.H"
 
+#include <algorithm>
+#include <cmath>
+
 using namespace mps;
 
 void mpsSolver::corrector()
@@ -20,4 +23,17 @@ void mpsSolver::corrector()
                         particles_.velocity[i] += du;
                         particles_.position[i] += deltaT_ * du;
                     });
+    // The acceleration of this step, everything included, for the next step's limit.
+    scalar maxAcceleration2 = 0.0;
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+    {
+        if (particles_.type[i] != particleType::fluid) continue;
+        const scalar a2 = (particles_.velocity[i] - stepStartVelocity_[i]).squaredNorm();
+        if (a2 > maxAcceleration2)
+        {
+            maxAcceleration2 = a2;
+            fastestAccelerated_ = particles_.id[i];
+        }
+    }
+    maxAcceleration_ = std::sqrt(maxAcceleration2) / deltaT_;
 }

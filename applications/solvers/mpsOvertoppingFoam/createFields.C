@@ -44,6 +44,8 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
     index_ = startIndex_ = state.index;
     unfittedDeltaT_ = state.deltaT > 0.0 ? state.deltaT : control_.deltaT;
     deltaT_ = unfittedDeltaT_;
+    // Water at rest starts accelerating with g.
+    maxAcceleration_ = state.maxAcceleration > 0.0 ? state.maxAcceleration : props_.g.norm();
     writtenTimes_.push_back(start->name);
     std::cout << "Starting from time " << start->name << " (" << particles_.size()
               << " particles: " << particles_.count(particleType::fluid) << " fluid, "
@@ -85,13 +87,6 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
     search.checkUnknownKeys();
     schemes.checkUnknownKeys();
 
-    if (surfaceTension_ && !control_.adjustTimeStep && control_.deltaT > surfaceTension_->capillaryDeltaT(props_.rho))
-    {
-        std::cout << "--> warning: deltaT " << control_.deltaT << " s exceeds the capillary limit "
-                  << surfaceTension_->capillaryDeltaT(props_.rho)
-                  << " s (Brackbill et al. 1992); set adjustTimeStep: true or a smaller deltaT\n";
-    }
-
     // Waves: only in cases that have constant/waveProperties.
     if (std::filesystem::exists(caseDir_ / "constant/waveProperties"))
     {
@@ -102,8 +97,11 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
         if (waveMaker_) waveMaker_->move(particles_, time_);
     }
 
+    checkFixedDeltaT(control_);
+
     // Function objects, continuing their history on a restart.
-    const functionObjectContext context{caseDir_, start->name, disc_.l0, disc_.reGradient, disc_.numberDensity.n0};
+    const functionObjectContext context{caseDir_,   start->name, disc_.l0, disc_.reGradient, disc_.numberDensity.n0,
+                                        props_.rho, props_.g};
     functionObjects_ = functionObject::New(dictionary::read(caseDir_, "system/controlDict"), context);
     // Every run logs its incompressibility error, unless the case has its own entry of that name.
     if (std::none_of(functionObjects_.begin(), functionObjects_.end(),

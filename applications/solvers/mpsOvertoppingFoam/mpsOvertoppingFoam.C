@@ -19,6 +19,7 @@ Usage
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <sstream>
 
 using namespace mps;
 
@@ -50,7 +51,9 @@ void mpsSolver::rereadControlDict()
     controlDictStamp_ = stamp;
     try
     {
-        control_ = timeControl::read(caseDir_);
+        const timeControl changed = timeControl::read(caseDir_);
+        checkFixedDeltaT(changed);
+        control_ = changed;
         std::cout << "Re-read system/controlDict\n";
     }
     catch (const inputError& e)
@@ -58,6 +61,14 @@ void mpsSolver::rereadControlDict()
         // A half-edited file must not stop a long run: keep the old settings.
         std::cout << "--> system/controlDict not re-read: " << e.what() << "\n";
     }
+}
+
+void mpsSolver::restoreLastGood()
+{
+    particles_ = lastGood_;
+    time_ = lastGoodTime_;
+    index_ = lastGoodIndex_;
+    unfittedDeltaT_ = lastGoodDeltaT_;
 }
 
 int mpsSolver::run()
@@ -76,41 +87,64 @@ int mpsSolver::run()
         lastGoodTime_ = time_;
         lastGoodIndex_ = index_;
         lastGoodDeltaT_ = unfittedDeltaT_;
+        lastGoodAcceleration_ = maxAcceleration_;
         lastGoodWritten_ = index_ == startIndex_;
 
-        setDeltaT();
-        scalar coSum = 0.0, coMax = 0.0;
-        std::size_t nFluid = 0;
-        for (std::size_t i = 0; i < particles_.size(); ++i)
+        // A step that broke the acceleration limit it sets for itself (an impact, a particle shot
+        // out of a thin sheet) is repeated with the shorter deltaT that limit gives.
+        constexpr int maxAttempts = 8;
+        for (int attempt = 1;; ++attempt)
         {
-            if (particles_.type[i] != particleType::fluid) continue;
-            const scalar co = particles_.velocity[i].norm() * deltaT_ / disc_.l0;
-            coSum += co;
-            coMax = std::max(coMax, co);
-            ++nFluid;
-        }
-        time_ += deltaT_;
-        ++index_;
-        std::cout << "Courant Number mean: " << (nFluid ? coSum / nFluid : 0.0) << " max: " << coMax << "\n"
-                  << "deltaT = " << deltaT_ << "  (" << deltaTLimit_ << ")\n"
-                  << "Time = " << timeName(time_, control_.timePrecision) << "\n\n";
+            setDeltaT();
+            scalar coSum = 0.0, coMax = 0.0;
+            std::size_t nFluid = 0;
+            for (std::size_t i = 0; i < particles_.size(); ++i)
+            {
+                if (particles_.type[i] != particleType::fluid) continue;
+                const scalar co = particles_.velocity[i].norm() * deltaT_ / disc_.l0;
+                coSum += co;
+                coMax = std::max(coMax, co);
+                ++nFluid;
+            }
+            time_ += deltaT_;
+            ++index_;
+            std::cout << "Courant Number mean: " << (nFluid ? coSum / nFluid : 0.0) << " max: " << coMax << "\n"
+                      << "deltaT = " << deltaT_ << "  (" << deltaTLimit_ << ")\n"
+                      << "Time = " << timeName(time_, control_.timePrecision) << "\n\n";
 
-        try
-        {
-            updateNeighbours(index_ % sortInterval_ == 0);
-            surfaceTensionForce();
-            predictor();
-            pressureCorrector();
-            corrector();
-            checkParticles();
-        }
-        catch (const blowUp& e)
-        {
-            writeLastGoodState();
-            std::cerr << "\n--> FOAM FATAL ERROR: " << e.what() << "\n    last good state: time "
-                      << timeName(lastGoodTime_, control_.timePrecision) << "\n";
-            std::cout << "\nStopped with a diagnosis at time " << time_ << " (see stderr)\n";
-            return 2;
+            try
+            {
+                updateNeighbours(index_ % sortInterval_ == 0);
+                surfaceTensionForce();
+                predictor();
+                pressureCorrector();
+                corrector();
+                if (tooStiff())
+                {
+                    std::ostringstream s;
+                    s << "particle " << fastestAccelerated_ << " (fluid) was accelerated by " << maxAcceleration_
+                      << " m/s^2 in the step to time " << time_ << " s, which limits deltaT to "
+                      << control_.maxAccelerationNumber * std::sqrt(disc_.l0 / maxAcceleration_) << " s, not "
+                      << deltaT_ << " s (maxAccelerationNumber " << control_.maxAccelerationNumber << ")";
+                    if (attempt == maxAttempts)
+                        throw blowUp(s.str() + "; the step was repeated " + std::to_string(maxAttempts - 1)
+                                     + " times with a shorter deltaT and still broke the limit");
+                    std::cout << "--> step repeated with a shorter deltaT: " << s.str() << "\n\n";
+                    ++rejectedSteps_;
+                    restoreLastGood();
+                    continue;
+                }
+                checkParticles();
+            }
+            catch (const blowUp& e)
+            {
+                writeLastGoodState();
+                std::cerr << "\n--> FOAM FATAL ERROR: " << e.what() << "\n    last good state: time "
+                          << timeName(lastGoodTime_, control_.timePrecision) << "\n";
+                std::cout << "\nStopped with a diagnosis at time " << time_ << " (see stderr)\n";
+                return 2;
+            }
+            break;
         }
 
         for (auto& f : functionObjects_) f->execute(particles_, time_, deltaT_);
@@ -136,6 +170,7 @@ int mpsSolver::run()
               << "PPE iterations: mean " << (steps ? double(ppeIterations_) / steps : 0.0) << ", max "
               << ppeMaxIterations_ << ", not converged in " << ppeNotConverged_ << " step(s); neighbour lists built "
               << neighbourRebuilds_ << " times\n"
+              << "Steps repeated with a shorter deltaT (acceleration limit): " << rejectedSteps_ << "\n"
               << "Fluid particles: " << particles_.count(particleType::fluid) << " at the end, " << removedParticles_
               << " removed on leaving the domain\n";
     const std::size_t peak = peakResidentBytes();

@@ -6,7 +6,7 @@ Description
     The standard MPS time step of mpsOvertoppingFoam (Koshizuka & Oka 1996),
     one stage per file:
 
-        setDeltaT.C          the time step from maxCo, viscosity and write times
+        setDeltaT.C          the time step from its stability limits and the write times
         surfaceLayer.C       surface layer and surface tension at the start of a step
         predictor.C          explicit viscosity, gravity and surface tension, u* and r*, collisions
         pressureCorrector.C  n*, free surface, PPE assembly and Belos solve
@@ -57,6 +57,17 @@ public:
 private:
     // Stages of a step
     void setDeltaT();
+    struct deltaTLimit
+    {
+        mps::scalar value;
+        const char* name;
+    };
+    //- The step limits that keep the scheme stable at fluid speed uMax and acceleration aMax:
+    //  Courant, viscous diffusion, capillary waves (surface tension on), acceleration
+    std::vector<deltaTLimit> stabilityLimits(const mps::timeControl& control, mps::scalar uMax, mps::scalar aMax) const;
+    mps::scalar maxFluidSpeed() const;
+    //- A fixed deltaT (adjustTimeStep false) over a limit the run will meet is an input error
+    void checkFixedDeltaT(const mps::timeControl& control) const;
     void updateNeighbours(bool reorder);
     //- Distance the neighbour list must reach for every model in use [m], without the skin
     mps::scalar listRadius() const;
@@ -66,6 +77,10 @@ private:
     void pressureCorrector();
     void corrector();
     void checkParticles();
+    //- Did the step just taken accelerate the water more than its dt allows (adjustTimeStep on)?
+    bool tooStiff() const;
+    //- Go back to the state of the start of the step
+    void restoreLastGood();
     void writeFields();
     void rereadControlDict();
     void writeLastGoodState();
@@ -113,6 +128,14 @@ private:
     //- The step before fitting to a write time, which the growth limit works from
     mps::scalar unfittedDeltaT_ = 0.0;
     std::string deltaTLimit_;
+    //- Largest fluid acceleration |u(n+1) - u(n)| / dt of the last step, for the acceleration limit
+    mps::scalar maxAcceleration_ = 0.0;
+    //- Velocities at the start of the step (fluid), from which the corrector measures it
+    std::vector<mps::vector> stepStartVelocity_;
+    //- Id of the particle with that acceleration
+    std::int64_t fastestAccelerated_ = -1;
+    //- Steps repeated with a shorter dt because they broke the acceleration limit
+    long rejectedSteps_ = 0;
     mps::neighbourList list_;
     std::vector<mps::vector> listPositions_;
     std::deque<std::string> writtenTimes_;
@@ -120,6 +143,7 @@ private:
     mps::scalar lastGoodTime_ = 0.0;
     long lastGoodIndex_ = 0;
     mps::scalar lastGoodDeltaT_ = 0.0;
+    mps::scalar lastGoodAcceleration_ = 0.0;
     bool lastGoodWritten_ = true;
 
     // Statistics

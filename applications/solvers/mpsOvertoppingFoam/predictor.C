@@ -24,6 +24,7 @@ void mpsSolver::predictor()
         phaseTimers::scope timer(timers_, phaseTimers::explicitTerms);
         // The paddle goes where its motion has it at the end of the step, so n* sees it there.
         if (waveMaker_) waveMaker_->move(particles_, time_);
+        stepStartVelocity_ = particles_.velocity;
         // u* = u + dt (nu lap u + g), r* = r + dt u*  (paper eq. 1 without the pressure term)
         std::vector<vector> lapU;
         if (props_.nu > 0.0)

@@ -10,7 +10,8 @@ void mpsSolver::writeFields()
     markOutputLayers();
     const std::string name = timeName(time_, control_.timePrecision);
     info_.time = time_;
-    writeTimeDirectory(caseDir_, name, particles_, info_, {time_, index_, unfittedDeltaT_, functionObjectState()});
+    writeTimeDirectory(caseDir_, name, particles_, info_,
+                       {time_, index_, unfittedDeltaT_, maxAcceleration_, functionObjectState()});
     if (writtenTimes_.empty() || writtenTimes_.back() != name) writtenTimes_.push_back(name);
     // purgeWrite keeps the newest N times written by this run, as OpenFOAM.
     while (control_.purgeWrite > 0 && writtenTimes_.size() > std::size_t(control_.purgeWrite))
@@ -29,11 +30,13 @@ void mpsSolver::writeLastGoodState()
     std::swap(time_, lastGoodTime_);
     std::swap(index_, lastGoodIndex_);
     std::swap(unfittedDeltaT_, lastGoodDeltaT_);
+    std::swap(maxAcceleration_, lastGoodAcceleration_);
     writeFields();
     std::swap(particles_, lastGood_);
     std::swap(time_, lastGoodTime_);
     std::swap(index_, lastGoodIndex_);
     std::swap(unfittedDeltaT_, lastGoodDeltaT_);
+    std::swap(maxAcceleration_, lastGoodAcceleration_);
     lastGoodWritten_ = true;
 }
 

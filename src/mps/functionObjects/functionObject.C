@@ -1,5 +1,6 @@
 #include "functionObjects/functionObject.H"
 
+#include "functionObjects/energy.H"
 #include "functionObjects/incompressibility.H"
 #include "functionObjects/overtopping.H"
 #include "functionObjects/pressureProbes.H"
@@ -38,11 +39,13 @@ std::vector<std::unique_ptr<functionObject>> functionObject::New(const dictionar
     for (const std::string& name : functions.keys())
     {
         const dictionary d = functions.subDict(name);
-        const std::string type = d.getChoice("type", {"overtopping", "waveGauges", "pressureProbes", "incompressibility"});
+        const std::string type = d.getChoice("type", {"overtopping", "waveGauges", "pressureProbes", "incompressibility", "energy"});
         if (type == "overtopping")
             list.push_back(std::make_unique<functionObjects::overtopping>(name, d, context));
         else if (type == "waveGauges")
             list.push_back(std::make_unique<functionObjects::waveGauges>(name, d, context));
+        else if (type == "energy")
+            list.push_back(std::make_unique<functionObjects::energy>(name, d, context));
         else if (type == "incompressibility")
             list.push_back(std::make_unique<functionObjects::incompressibility>(name, d, context));
         else

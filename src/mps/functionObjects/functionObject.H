@@ -10,7 +10,7 @@ Description
 
         functions:
           overtopping:                 # the name: postProcessing/overtopping/...
-            type: overtopping          # overtopping | waveGauges | pressureProbes | incompressibility
+            type: overtopping          # overtopping | waveGauges | pressureProbes | incompressibility | energy
             writeControl: timeStep     # timeStep (default) | runTime | adjustableRunTime
             writeInterval: 1           # steps, or seconds for runTime
             ...                        # the entries of the type
@@ -47,6 +47,9 @@ struct functionObjectContext
     scalar radius = 0.0;
     //- Number density of the full lattice, n0 of the number-density radius [-]
     scalar n0 = 0.0;
+    //- Density [kg/m^3] and gravity [m/s^2]
+    scalar rho = 0.0;
+    vector g = vector::Zero();
 };
 
 class functionObject

@@ -64,7 +64,8 @@ void writeTimeDirectory(const fs::path& caseDir, const std::string& name, const 
             << "value: " << state.value << "\n"
             << "name: \"" << name << "\"\n"
             << "index: " << state.index << "\n"
-            << "deltaT: " << state.deltaT << "\n";
+            << "deltaT: " << state.deltaT << "\n"
+            << "maxAcceleration: " << state.maxAcceleration << "\n";
         if (!out)
         {
             throw std::runtime_error("cannot write " + (tmp / "uniform" / "time").string());
@@ -109,6 +110,7 @@ timeState readTimeState(const fs::path& caseDir, const timeDirectory& dir)
     state.value = d.get<double>("value");
     state.index = d.getOrDefault<long>("index", 0);
     state.deltaT = d.getOrDefault<double>("deltaT", 0.0);
+    state.maxAcceleration = d.getOrDefault<double>("maxAcceleration", 0.0);
     d.getOrDefault<std::string>("name", dir.name);
     d.checkUnknownKeys();
     return state;

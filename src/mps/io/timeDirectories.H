@@ -40,6 +40,9 @@ struct timeState
     scalar value = 0.0;
     long index = 0;
     scalar deltaT = 0.0;
+    //- Largest fluid acceleration of the step that ended here [m/s^2] (0: not known), for the
+    //  acceleration limit of the next step
+    scalar maxAcceleration = 0.0;
     //- History of the function objects (YAML, written to uniform/functionObjects when not empty)
     std::string functionObjects;
 };

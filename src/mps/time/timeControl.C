@@ -35,6 +35,7 @@ timeControl timeControl::read(const dictionary& d)
     c.timePrecision = d.getOrDefault<int>("timePrecision", 6);
     c.adjustTimeStep = d.getOrDefault<bool>("adjustTimeStep", false);
     c.maxCo = d.getOrDefault<double>("maxCo", 0.2);
+    c.maxAccelerationNumber = d.getOrDefault<double>("maxAccelerationNumber", 0.5);
     c.maxDeltaT = d.getOrDefault<double>("maxDeltaT", c.deltaT > 0.0 ? 10.0 * c.deltaT : 1.0);
     c.runTimeModifiable = d.getOrDefault<bool>("runTimeModifiable", true);
     // Entries OpenFOAM users carry over that change nothing here.
@@ -54,6 +55,8 @@ timeControl timeControl::read(const dictionary& d)
     if (c.timePrecision < 1 || c.timePrecision > 17)
         d.fail("timePrecision", "keyword 'timePrecision': expected 1 to 17 digits");
     if (!(c.maxCo > 0.0 && c.maxCo <= 1.0)) d.fail("maxCo", "keyword 'maxCo': expected a value in (0, 1]");
+    if (!(c.maxAccelerationNumber > 0.0 && c.maxAccelerationNumber <= 1.0))
+        d.fail("maxAccelerationNumber", "keyword 'maxAccelerationNumber': expected a value in (0, 1]");
     if (!(c.maxDeltaT > 0.0)) d.fail("maxDeltaT", "keyword 'maxDeltaT': expected a positive value [s]");
     return c;
 }

@@ -19,6 +19,7 @@ Description
         timePrecision:  6             # significant digits of time names
         adjustTimeStep: true
         maxCo:          0.2           # |u| dt / l0
+        maxAccelerationNumber: 0.5    # dt sqrt(|a| / l0), a of the last step
         maxDeltaT:      1e-3
         runTimeModifiable: true       # re-read this file when it changes
 
@@ -69,6 +70,11 @@ struct timeControl
     int timePrecision = 6;
     bool adjustTimeStep = false;
     scalar maxCo = 0.2;
+    //- dt <= maxAccelerationNumber sqrt(l0 / |a|max): a particle's velocity change in one step
+    //  moves it by at most a fraction of l0, however it was accelerated (pressure spikes, impacts).
+    //  The pressure part of a is about l0 eps / dt^2 (eps: the number-density error of the step),
+    //  so the limit binds when eps exceeds maxAccelerationNumber^2: 25 % at the default.
+    scalar maxAccelerationNumber = 0.5;
     scalar maxDeltaT = 1.0;
     bool runTimeModifiable = true;
 

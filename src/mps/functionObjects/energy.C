@@ -1,0 +1,65 @@
+#include "functionObjects/energy.H"
+
+#include "io/dictionary.H"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace mps::functionObjects
+{
+
+energy::energy(const std::string& name, const dictionary& d, const functionObjectContext& context)
+    : functionObject(name, d), mass_(context.rho * std::pow(context.l0, nDim)), g_(context.g)
+{
+    if (!(mass_ > 0.0)) throw std::logic_error("energy: the context has no density or particle spacing");
+    openFile(context, "energy",
+             "# Mechanical energy of the fluid particles, m = rho l0^d each; potential from the origin\n"
+             "# Time [s]\tkinetic [J/m]\tpotential [J/m]\ttotal [J/m]\tchange since the start [J/m]\n");
+}
+
+energy::figures energy::measure(const particles& p, scalar m, const vector& g)
+{
+    figures f;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (p.type[i] != particleType::fluid) continue;
+        f.kinetic += 0.5 * m * p.velocity[i].squaredNorm();
+        f.potential -= m * g.dot(p.position[i]);
+    }
+    return f;
+}
+
+void energy::update(const particles& p, scalar, scalar)
+{
+    if (started_) return;
+    const figures f = measure(p, mass_, g_);
+    startTotal_ = f.kinetic + f.potential;
+    started_ = true;
+}
+
+void energy::writeRow(std::ostream& os, const particles& p, scalar)
+{
+    const figures f = measure(p, mass_, g_);
+    const scalar total = f.kinetic + f.potential;
+    os << "\t" << f.kinetic << "\t" << f.potential << "\t" << total << "\t" << total - startTotal_;
+}
+
+std::string energy::state() const
+{
+    std::ostringstream os;
+    os << std::setprecision(17) << "startTotal: " << startTotal_;
+    return os.str();
+}
+
+void energy::restoreState(const dictionary& d)
+{
+    if (d.found("startTotal"))
+    {
+        startTotal_ = d.get<double>("startTotal");
+        started_ = true;
+    }
+}
+
+} // namespace mps::functionObjects

@@ -1,0 +1,62 @@
+/*---------------------------------------------------------------------------*\
+Class
+    mps::functionObjects::energy
+
+Description
+    Mechanical energy of the water per unit width (2D) or in total (3D):
+
+        kinetic    K = sum_i m |u_i|^2 / 2
+        potential  P = sum_i m (-g . x_i)       (datum: the origin)
+        change     K + P - (K + P)_start
+
+    with m = rho l0^d per fluid particle. Without a wave maker or an inflow
+    no work is done on the water, so the change must stay at or below zero
+    (viscosity, collisions and the scheme dissipate); a run whose energy
+    grows is gaining it from the numerics. Water removed on leaving the
+    domain takes its energy with it.
+
+        energy:
+          type: energy
+          writeControl: timeStep
+          writeInterval: 10
+
+    Columns: Time [s], kinetic, potential, total, change since the start
+    [J/m in 2D, J in 3D]. The starting total is kept in
+    uniform/functionObjects for restarts.
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "functionObjects/functionObject.H"
+
+namespace mps::functionObjects
+{
+
+class energy : public functionObject
+{
+public:
+    energy(const std::string& name, const dictionary& d, const functionObjectContext& context);
+
+    struct figures
+    {
+        scalar kinetic = 0.0;
+        scalar potential = 0.0;
+    };
+    //- The energies of the fluid particles of p, each of mass m, under gravity g
+    static figures measure(const particles& p, scalar m, const vector& g);
+
+    std::string state() const override;
+    void restoreState(const dictionary& d) override;
+
+protected:
+    void update(const particles& p, scalar time, scalar dt) override;
+    void writeRow(std::ostream& os, const particles& p, scalar time) override;
+
+private:
+    scalar mass_;
+    vector g_;
+    //- Total of the state the history began with
+    scalar startTotal_ = 0.0;
+    bool started_ = false;
+};
+
+} // namespace mps::functionObjects
