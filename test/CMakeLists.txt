@@ -87,3 +87,30 @@ tutorial_test(verticalBreakwater verticalBreakwater overtopping
   OVERRIDES endTime 5
   COMMAND ${scripts}/overtopping.sh ${runs}/verticalBreakwater standard surfaceTension)
 regression_test(leaving ${scripts}/leaving.sh ${tutorials}/damBreak ${runs}/leaving)
+
+# The stability suite (label `stability`, doc/stability.md): small cases chosen to break weak
+# solvers. Each either stays stable (water kept, energy bounded) or stops as expected with a
+# diagnosis; stability/runCase.sh says what each expectation checks.
+set(stability ${CMAKE_CURRENT_SOURCE_DIR}/stability)
+function(stability_test name case expect)
+  add_test(NAME stability.${name}
+    COMMAND ${stability}/runCase.sh ${stability}/${case} ${runs}/stability/${name} ${expect} ${ARGN})
+  set_tests_properties(stability.${name} PROPERTIES LABELS stability TIMEOUT 600
+    ENVIRONMENT "MPS_PROJECT_DIR=${PROJECT_SOURCE_DIR}")
+endfunction()
+# A square drop of sigma 10 times water's at the capillary limit (adjustTimeStep on). Relaxing to a
+# circle it releases at most sigma a (4 - 2 sqrt(pi)) = 6.63e-4 J/m of surface energy (a = 2 mm).
+stability_test(capillaryDrop capillaryDrop stable:6.63e-4)
+# The same at twice the capillary limit (1.05e-5 s) with adjustTimeStep off: refused.
+stability_test(capillaryDropBeyondLimit capillaryDrop "refused:exceeds the capillary limit"
+  adjustTimeStep false deltaT 2.1e-5)
+stability_test(inviscidDamBreak inviscidDamBreak stable)
+# A first deltaT 500 times the Courant limit: reduced (adjustTimeStep on), refused (off).
+stability_test(hugeDeltaT inviscidDamBreak stable deltaT 0.1 maxDeltaT 0.1)
+stability_test(hugeDeltaTFixed inviscidDamBreak "refused:keyword 'deltaT': 0.1 s exceeds the Courant limit"
+  deltaT 0.1 adjustTimeStep false)
+stability_test(jetImpact jetImpact stable)
+stability_test(thrownOut thrownOut diagnosis)
+stability_test(thrownOutRemoved thrownOut stable mpsSchemes.leaving remove)
+stability_test(sealedTank sealedTank stable)
+stability_test(thinSheet thinSheet stable)

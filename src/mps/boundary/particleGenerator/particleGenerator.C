@@ -85,6 +85,7 @@ particleGenerator::region particleGenerator::readRegion(const dictionary& d, boo
             r.solidSide = d.getChoice("solid", {"left", "right"}) == "left" ? 1 : -1;
         }
     }
+    if (!wall) r.velocity = d.getOrDefault<vector>("velocity", vector::Zero());
     d.checkUnknownKeys();
     return r;
 }
@@ -261,7 +262,11 @@ particles particleGenerator::generate(particleFileInfo& info) const
     // Fluid first, by region, so ids read naturally in ParaView.
     std::stable_sort(fluid.begin(), fluid.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
     std::int64_t nextId = 0;
-    for (const auto& [x, r] : fluid) p.append(x, particleType::fluid, nextId++, r);
+    for (const auto& [x, r] : fluid)
+    {
+        p.append(x, particleType::fluid, nextId++, r);
+        p.velocity.back() = fluid_[std::size_t(r)].velocity;
+    }
     for (const auto& s : solid)
     {
         const particleType t = s.depth < wallLayers_ * l0_ - tol ? particleType::wall : particleType::dummy;

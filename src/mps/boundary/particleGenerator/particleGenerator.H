@@ -68,6 +68,8 @@ private:
         //- For circles
         vector centre = vector::Zero();
         scalar radius = 0.0;
+        //- Initial velocity of a fluid region [m/s]
+        vector velocity = vector::Zero();
         //- For polylines: +1 when the solid is on the left of the walking direction, -1 on the right
         int solidSide = 0;
     };
