@@ -5,8 +5,8 @@
 #     stable[:E]      exit 0 at endTime; fluid particles at the end + removed = at the start; the
 #                     kinetic plus potential energy above its start at no time by more than E [J/m]
 #                     (what other forces release: surface tension) plus 5 % of the energy in play
-#                     (initial kinetic energy, the largest drop of potential energy, and E): no work
-#                     is done on the water in these cases;
+#                     (initial kinetic energy, the largest drop of potential energy, and E; at least
+#                     M g l0, the water lifted by one spacing): no work is done on the water here;
 #                     without removals, |V/V0 - 1| at most 3 % (mean of the second half of the run)
 #     diagnosis       exit 2 with a FATAL ERROR naming the particle and the time, the last good
 #                     state written and listed in particles.pvd, no half-written directory
@@ -43,10 +43,17 @@ stable)
     [ $((final + removed)) -eq "$initial" ] || fail "water not conserved: $final + $removed != $initial"
     energyFile=postProcessing/energy/0/energy.dat
     [ -f "$energyFile" ] || fail "no $energyFile"
-    read -r scale gain < <(awk -v extra="$extraEnergy" '!/^#/ { if (!n++) { k0 = $2 + extra; p0 = $3 }
+    # The floor of the energy in play: the water lifted by one particle spacing, M g l0 (a tank at
+    # rest has nothing else, and its noise is measured against the resolution).
+    l0=$(sed -n 's/^particleSpacing: *\([0-9.e+-]*\).*/\1/p' system/particleDict)
+    rho=$(sed -n 's/^rho: *\([0-9.e+-]*\).*/\1/p' constant/transportProperties)
+    g=$(sed -n 's/^value: *\[\(.*\)\].*/\1/p' constant/g | awk -F, '{ s = 0; for (i = 1; i <= NF; ++i) s += $i * $i; print sqrt(s) }')
+    floor=$(awk -v n="$initial" -v l0="$l0" -v rho="$rho" -v g="$g" 'BEGIN { printf "%.6g", n * rho * l0 * l0 * g * l0 }')
+    read -r scale gain < <(awk -v extra="$extraEnergy" -v floor="$floor" '!/^#/ { if (!n++) { k0 = $2 + extra; p0 = $3 }
                                          if (p0 - $3 > drop) drop = p0 - $3
                                          if (n == 1 || $5 > gain) gain = $5 }
-                                 END { printf "%.6g %.6g\n", k0 + drop, gain }' "$energyFile")
+                                 END { s = k0 + drop; if (s < floor) s = floor; printf "%.6g %.6g\n", s, gain }' "$energyFile")
+    [ -n "$scale" ] && [ -n "$gain" ] || fail "no energy figures in $energyFile"
     # The volume from n*: the state the PPE corrects, so an impact shows for a step. Judged: the
     # mean over the second half of the run, where at least 20 particles are interior (a sheet or
     # spray has no bulk to measure).
