@@ -29,6 +29,10 @@ expectError system/controlDict 's/^adjustTimeStep:.*/adjustTimeStep: false/; s/^
     "system/controlDict:[0-9]+:[0-9]+: keyword 'deltaT': 0.01 s exceeds the Courant limit [0-9.e-]+ s .*adjustTimeStep: true"
 expectError system/controlDict 's/^maxAccelerationNumber:.*//; s/^maxCo:.*/maxCo: 0.2\nmaxAccelerationNumber: 0/' \
     "system/controlDict:[0-9]+:[0-9]+: keyword 'maxAccelerationNumber': expected a value in \(0, 1\]"
+expectError system/controlDict 's/^maxCo:.*/maxCo: 0.2\nwriteFields: [pressure, freeSurfce]/' \
+    "system/controlDict:[0-9]+:[0-9]+: keyword 'writeFields', entry 2: unknown value 'freeSurfce'; did you mean 'freeSurface'"
+expectError system/controlDict 's/^maxCo:.*/maxCo: 0.2\nwriteFields: [spray]/' \
+    "system/controlDict:[0-9]+:[0-9]+: keyword 'writeFields': field 'spray' is not computed in this case; it needs freeSurface.spray"
 expectError system/mpsSchemes 's/laplacian: 3.1/laplacien: 3.1/' "system/mpsSchemes:[0-9]+:[0-9]+: unknown keyword 'laplacien'.*'laplacian'"
 expectError system/mpsSolution 's/type: MueLu/type: ILU/' "system/mpsSolution:[0-9]+:[0-9]+: .*'type'.*ILUT"
 expectError constant/transportProperties 's/^rho:.*/rho: -1/' "constant/transportProperties:[0-9]+:[0-9]+: .*rho"

@@ -73,6 +73,21 @@ TEST(dictionary, missingKeyAndBadChoice)
     EXPECT_NE(choice.find("endTime"), std::string::npos) << choice;
 }
 
+// A list of words: each entry checked, the error at the entry's line and column.
+TEST(dictionary, listOfChoices)
+{
+    const auto d = dictionary::parse("writeFields: [pressure, spray]\nbad: [pressure, sprya]\nword: spray\n",
+                                     "system/controlDict");
+    const std::vector<std::string> valid{"pressure", "spray", "normal"};
+    EXPECT_EQ(d.getChoices("writeFields", valid), (std::vector<std::string>{"pressure", "spray"}));
+    const auto wrong = errorOf([&] { d.getChoices("bad", valid); });
+    EXPECT_NE(wrong.find("system/controlDict:2:17"), std::string::npos) << wrong;
+    EXPECT_NE(wrong.find("entry 2"), std::string::npos) << wrong;
+    EXPECT_NE(wrong.find("did you mean 'spray'"), std::string::npos) << wrong;
+    const auto notAList = errorOf([&] { d.getChoices("word", valid); });
+    EXPECT_NE(notAList.find("expected a list"), std::string::npos) << notAList;
+}
+
 TEST(dictionary, missingFileNamesThePath)
 {
     const auto what = errorOf([] { dictionary::read("noSuchCase", "system/controlDict"); });

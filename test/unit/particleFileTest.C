@@ -64,6 +64,28 @@ TEST(particleFile, roundTripIsExact)
     std::filesystem::remove_all(dir);
 }
 
+// writeFields: the optional fields not chosen are left out, the restart fields never.
+TEST(particleFile, writesOnlyTheChosenOptionalFields)
+{
+    particles p = test::squareLattice(3, 3, 0.01);
+    for (auto& n : p.numberDensity) n = 6.5;
+    p.enableSurfaceFields(true, true, true);
+    const auto dir = scratch("chosen");
+    const std::vector<std::string> chosen{"spray", "curvature"};
+    writeParticleFile(dir / "particles.vtp", p, particleFileInfo{0.01, vector(-1, -1), vector(1, 1), 0.0}, &chosen);
+    std::ifstream in(dir / "particles.vtp");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (const std::string& name : restartFields())
+        EXPECT_NE(text.find("Name=\"" + name + "\""), std::string::npos) << name;
+    for (const std::string& name : chosen) EXPECT_NE(text.find("Name=\"" + name + "\""), std::string::npos) << name;
+    for (const char* left : {"numberDensity", "freeSurface", "surfaceLayer", "normal", "surfaceTension"})
+        EXPECT_EQ(text.find(std::string("Name=\"") + left + "\""), std::string::npos) << left;
+    particleFileInfo info;
+    const particles q = readParticleFile(dir / "particles.vtp", info);
+    EXPECT_EQ(q.size(), p.size()) << "a file without the optional fields still reads";
+    std::filesystem::remove_all(dir);
+}
+
 TEST(particleFile, notAParticleFileIsAClearError)
 {
     const auto dir = scratch("bad");

@@ -98,6 +98,7 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
     }
 
     checkFixedDeltaT(control_);
+    checkWriteFields(control_);
 
     // Function objects, continuing their history on a restart.
     const functionObjectContext context{caseDir_,   start->name, disc_.l0, disc_.reGradient, disc_.numberDensity.n0,

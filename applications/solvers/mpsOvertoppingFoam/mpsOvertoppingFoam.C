@@ -53,6 +53,7 @@ void mpsSolver::rereadControlDict()
     {
         const timeControl changed = timeControl::read(caseDir_);
         checkFixedDeltaT(changed);
+        checkWriteFields(changed);
         control_ = changed;
         std::cout << "Re-read system/controlDict\n";
     }

@@ -82,6 +82,10 @@ private:
     //- Go back to the state of the start of the step
     void restoreLastGood();
     void writeFields();
+    //- Is the optional field written (controlDict writeFields)?
+    bool writes(const std::string& field) const;
+    //- A listed field this case does not compute is an input error
+    void checkWriteFields(const mps::timeControl& control) const;
     void rereadControlDict();
     void writeLastGoodState();
     //- YAML of the function objects' history, for uniform/functionObjects

@@ -40,10 +40,12 @@ void mpsSolver::markOutputLayers()
     // of the step (computed at the predicted positions r*). With surface tension on, the written
     // surfaceLayer, curvature and normal are those of the start of the step that acted. The
     // 24-cell block reaches further than the step's list, so it gets a list of its own.
-    if (!auxiliaryCells_ || (surfaceTension_ && !sprayOutput_)) return;
+    // Fields left out of writeFields are not classified.
+    const bool layer = surfaceLayerOutput_ && !surfaceTension_ && writes("surfaceLayer");
+    const bool spray = sprayOutput_ && writes("spray");
+    if (!auxiliaryCells_ || (!layer && !spray)) return;
     neighbourList cellList;
-    cellList.build(particles_.position, auxiliaryCells_->reach(sprayOutput_ ? 2 : 1) * (1.0 + 1e-9));
-    if (surfaceLayerOutput_ && !surfaceTension_)
-        auxiliaryCells_->markSurfaceLayer(particles_, cellList, particles_.surfaceLayer);
-    if (sprayOutput_) auxiliaryCells_->markSpray(particles_, cellList, particles_.spray);
+    cellList.build(particles_.position, auxiliaryCells_->reach(spray ? 2 : 1) * (1.0 + 1e-9));
+    if (layer) auxiliaryCells_->markSurfaceLayer(particles_, cellList, particles_.surfaceLayer);
+    if (spray) auxiliaryCells_->markSpray(particles_, cellList, particles_.spray);
 }

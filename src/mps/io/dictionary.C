@@ -280,6 +280,36 @@ template vector dictionary::get<vector>(const std::string&) const;
 template std::vector<vector> dictionary::get<std::vector<vector>>(const std::string&) const;
 template std::vector<double> dictionary::get<std::vector<double>>(const std::string&) const;
 
+namespace
+{
+std::string sortedList(std::vector<std::string> words)
+{
+    std::sort(words.begin(), words.end());
+    std::string list;
+    for (const auto& w : words) list += (list.empty() ? "" : " ") + w;
+    return list;
+}
+} // namespace
+
+std::vector<std::string> dictionary::getChoices(const std::string& key, const std::vector<std::string>& valid) const
+{
+    const YAML::Node n = valueNode(key);
+    if (!n.IsSequence()) fail(key, "keyword '" + key + "': expected a list of words, found " + foundText(n));
+    std::vector<std::string> words;
+    for (std::size_t k = 0; k < n.size(); ++k)
+    {
+        const std::string word = n[k].IsScalar() ? n[k].Scalar() : std::string();
+        if (std::find(valid.begin(), valid.end(), word) == valid.end())
+        {
+            throw inputError(markText(file_->name, n[k].Mark()) + ": keyword '" + key + "', entry "
+                             + std::to_string(k + 1) + ": unknown value " + foundText(n[k]) + "; did you mean '"
+                             + nearest(word, valid) + "'? valid: (" + sortedList(valid) + ")");
+        }
+        words.push_back(word);
+    }
+    return words;
+}
+
 std::string dictionary::getChoice(const std::string& key, const std::vector<std::string>& valid,
                                   const std::optional<std::string>& defaultValue) const
 {
@@ -291,12 +321,8 @@ std::string dictionary::getChoice(const std::string& key, const std::vector<std:
     const std::string value = get<std::string>(key);
     if (std::find(valid.begin(), valid.end(), value) == valid.end())
     {
-        std::vector<std::string> sorted(valid);
-        std::sort(sorted.begin(), sorted.end());
-        std::string list;
-        for (const auto& v : sorted) list += (list.empty() ? "" : " ") + v;
         fail(key, "keyword '" + key + "': unknown value '" + value + "'; did you mean '" + nearest(value, valid)
-                      + "'? valid: (" + list + ")");
+                      + "'? valid: (" + sortedList(valid) + ")");
     }
     return value;
 }

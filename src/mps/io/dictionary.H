@@ -61,6 +61,9 @@ public:
     std::string getChoice(const std::string& key, const std::vector<std::string>& valid,
                           const std::optional<std::string>& defaultValue = std::nullopt) const;
 
+    //- A key whose value is a list of words, each one of a fixed set (an error names the entry)
+    std::vector<std::string> getChoices(const std::string& key, const std::vector<std::string>& valid) const;
+
     //- A sub-dictionary; an absent optional one is empty
     dictionary subDict(const std::string& key) const;
     dictionary subDictOrEmpty(const std::string& key) const;

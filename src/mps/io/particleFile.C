@@ -2,6 +2,8 @@
 
 #include "io/dictionary.H"
 
+#include <algorithm>
+
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
@@ -87,7 +89,21 @@ std::vector<double> fieldValues(vtkFieldData* fd, const char* name, int count, c
 
 } // namespace
 
-void writeParticleFile(const std::filesystem::path& file, const particles& p, const particleFileInfo& info)
+const std::vector<std::string>& restartFields()
+{
+    static const std::vector<std::string> names{"id", "type", "region", "velocity", "pressure"};
+    return names;
+}
+
+const std::vector<std::string>& optionalFields()
+{
+    static const std::vector<std::string> names{"numberDensity", "freeSurface", "surfaceLayer", "spray",
+                                                "curvature",     "normal",      "surfaceTension"};
+    return names;
+}
+
+void writeParticleFile(const std::filesystem::path& file, const particles& p, const particleFileInfo& info,
+                       const std::vector<std::string>* optional)
 {
     const vtkIdType n = static_cast<vtkIdType>(p.size());
     vtkNew<vtkPoints> points;
@@ -122,14 +138,22 @@ void writeParticleFile(const std::filesystem::path& file, const particles& p, co
     addScalarArray<vtkTypeInt32Array>(pd, "region", p.region);
     pd->AddArray(velocity);
     addScalarArray<vtkDoubleArray>(pd, "pressure", p.pressure);
-    addScalarArray<vtkDoubleArray>(pd, "numberDensity", p.numberDensity);
-    addScalarArray<vtkUnsignedCharArray>(pd, "freeSurface", p.freeSurface);
-    // Optional fields, written when in use (derived each step, so a restart does not read them).
-    if (!p.surfaceLayer.empty()) addScalarArray<vtkUnsignedCharArray>(pd, "surfaceLayer", p.surfaceLayer);
-    if (!p.spray.empty()) addScalarArray<vtkUnsignedCharArray>(pd, "spray", p.spray);
-    if (!p.curvature.empty()) addScalarArray<vtkDoubleArray>(pd, "curvature", p.curvature);
-    if (!p.normal.empty()) addVectorArray(pd, "normal", p.normal);
-    if (!p.surfaceTension.empty()) addVectorArray(pd, "surfaceTension", p.surfaceTension);
+    // Optional fields, written when in use and chosen (derived each step, so a restart does not read them).
+    auto write = [&](const char* name, const auto& field)
+    {
+        return !field.empty()
+               && (!optional || std::find(optional->begin(), optional->end(), name) != optional->end());
+    };
+    if (write("numberDensity", p.numberDensity))
+        addScalarArray<vtkDoubleArray>(pd, "numberDensity", p.numberDensity);
+    if (write("freeSurface", p.freeSurface))
+        addScalarArray<vtkUnsignedCharArray>(pd, "freeSurface", p.freeSurface);
+    if (write("surfaceLayer", p.surfaceLayer))
+        addScalarArray<vtkUnsignedCharArray>(pd, "surfaceLayer", p.surfaceLayer);
+    if (write("spray", p.spray)) addScalarArray<vtkUnsignedCharArray>(pd, "spray", p.spray);
+    if (write("curvature", p.curvature)) addScalarArray<vtkDoubleArray>(pd, "curvature", p.curvature);
+    if (write("normal", p.normal)) addVectorArray(pd, "normal", p.normal);
+    if (write("surfaceTension", p.surfaceTension)) addVectorArray(pd, "surfaceTension", p.surfaceTension);
 
     vtkFieldData* fd = poly->GetFieldData();
     addFieldScalars(fd, "TimeValue", {info.time});

@@ -52,12 +52,13 @@ std::vector<timeDirectory> listTimeDirectories(const fs::path& caseDir)
 }
 
 void writeTimeDirectory(const fs::path& caseDir, const std::string& name, const particles& p,
-                        const particleFileInfo& info, const timeState& state)
+                        const particleFileInfo& info, const timeState& state,
+                        const std::vector<std::string>* optionalFields)
 {
     const fs::path tmp = caseDir / ("." + name + ".writing");
     fs::remove_all(tmp);
     fs::create_directories(tmp / "uniform");
-    writeParticleFile(tmp / "particles.vtp", p, info);
+    writeParticleFile(tmp / "particles.vtp", p, info, optionalFields);
     {
         std::ofstream out(tmp / "uniform" / "time");
         out << std::setprecision(17) << "# written by mpsOvertoppingFoam: the state a restart needs\n"

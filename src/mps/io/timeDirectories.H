@@ -49,7 +49,8 @@ struct timeState
 
 //- Write <case>/<name>/ atomically
 void writeTimeDirectory(const std::filesystem::path& caseDir, const std::string& name, const particles& p,
-                        const particleFileInfo& info, const timeState& state);
+                        const particleFileInfo& info, const timeState& state,
+                        const std::vector<std::string>* optionalFields = nullptr);
 
 //- Read uniform/time of a time directory (absent: zeros, except value from the name)
 timeState readTimeState(const std::filesystem::path& caseDir, const timeDirectory& dir);

@@ -1,7 +1,9 @@
 #include "time/timeControl.H"
 
 #include "io/dictionary.H"
+#include "io/particleFile.H"
 
+#include <algorithm>
 #include <cmath>
 
 namespace mps
@@ -38,6 +40,19 @@ timeControl timeControl::read(const dictionary& d)
     c.maxAccelerationNumber = d.getOrDefault<double>("maxAccelerationNumber", 0.5);
     c.maxDeltaT = d.getOrDefault<double>("maxDeltaT", c.deltaT > 0.0 ? 10.0 * c.deltaT : 1.0);
     c.runTimeModifiable = d.getOrDefault<bool>("runTimeModifiable", true);
+    if (d.found("writeFields"))
+    {
+        // The restart fields may be listed too: they are written anyway.
+        std::vector<std::string> valid = optionalFields();
+        valid.insert(valid.end(), restartFields().begin(), restartFields().end());
+        std::vector<std::string> optional;
+        for (const std::string& name : d.getChoices("writeFields", valid))
+        {
+            if (std::find(restartFields().begin(), restartFields().end(), name) == restartFields().end())
+                optional.push_back(name);
+        }
+        c.writeFields = optional;
+    }
     // Entries OpenFOAM users carry over that change nothing here.
     for (const char* ignored : {"writeFormat", "writePrecision", "writeCompression", "timeFormat"})
     {

@@ -22,6 +22,7 @@ Description
         maxAccelerationNumber: 0.5    # dt sqrt(|a| / l0), a of the last step
         maxDeltaT:      1e-3
         runTimeModifiable: true       # re-read this file when it changes
+        writeFields: [freeSurface, spray]   # optional fields to write (default: all in use)
 
     Write times are multiples of writeInterval counted from time 0, so a run
     restarted from any written time writes at the same times as an
@@ -32,7 +33,9 @@ Description
 #include "core/types.H"
 
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace mps
 {
@@ -77,6 +80,9 @@ struct timeControl
     scalar maxAccelerationNumber = 0.5;
     scalar maxDeltaT = 1.0;
     bool runTimeModifiable = true;
+    //- Optional point-data fields to write (optionalFields() of io/particleFile.H); the restart
+    //  fields are always written. Not given: every optional field the case computes.
+    std::optional<std::vector<std::string>> writeFields;
 
     //- Read system/controlDict of caseDir
     static timeControl read(const std::filesystem::path& caseDir);
