@@ -15,3 +15,6 @@ target_link_libraries(mpsParticleGen PRIVATE mpsCore)
 
 add_executable(mpsParticlesToCsv utilities/mpsParticlesToCsv/mpsParticlesToCsv.C)
 target_link_libraries(mpsParticlesToCsv PRIVATE mpsCore)
+
+# A script: copied to bin/ (it finds the project from there).
+configure_file(utilities/mpsErrorVsTime/mpsErrorVsTime.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/mpsErrorVsTime COPYONLY)

@@ -87,6 +87,7 @@ tutorial_test(verticalBreakwater verticalBreakwater overtopping
   OVERRIDES endTime 5
   COMMAND ${scripts}/overtopping.sh ${runs}/verticalBreakwater standard surfaceTension)
 regression_test(leaving ${scripts}/leaving.sh ${tutorials}/damBreak ${runs}/leaving)
+regression_test(errorVsTime ${scripts}/errorVsTime.sh ${runs}/errorVsTime)
 
 # The stability suite (label `stability`, doc/stability.md): small cases chosen to break weak
 # solvers. Each either stays stable (water kept, energy bounded) or stops as expected with a

@@ -11,12 +11,12 @@
 #     diagnosis       exit 2 with a FATAL ERROR naming the particle and the time, the last good
 #                     state written and listed in particles.pvd, no half-written directory
 #     refused:REGEX   exit 1 before the first step, with REGEX in the error and no time written
-# Keys as in ../regression/setEntries.sh. Prints one line of figures for doc/stability.md.
+# Keys as in etc/setEntries. Prints one line of figures for doc/stability.md.
 set -uo pipefail
 source=$1; work=$2; expect=$3; shift 3
 export MPS_PROJECT_DIR=${MPS_PROJECT_DIR:-$(cd "$(dirname "$0")/../.." && pwd)}
 . "$MPS_PROJECT_DIR/etc/bashrc"
-. "$(dirname "$0")/../regression/setEntries.sh"
+. "$MPS_PROJECT_DIR/etc/setEntries"
 . "$(dirname "$0")/../regression/waterBalance.sh"
 fail() { echo "FAIL: $(basename "$work"): $*"; exit 1; }
 rm -rf "$work"; mkdir -p "$(dirname "$work")"; cp -r "$source" "$work"; cd "$work" || exit 1

@@ -65,8 +65,8 @@ void mpsSolver::checkWriteFields(const timeControl& control) const
             needs = "a surface-tension model in system/mpsSchemes and sigma in constant/transportProperties";
         if (!needs.empty())
             dictionary::read(caseDir_, "system/controlDict")
-                .fail("writeFields", "keyword 'writeFields': field '" + field
-                                         + "' is not computed in this case; it needs " + needs);
+                .fail("writeFields",
+                      "keyword 'writeFields': field '" + field + "' is not computed in this case; it needs " + needs);
     }
 }
 

@@ -97,7 +97,7 @@ const std::vector<std::string>& restartFields()
 
 const std::vector<std::string>& optionalFields()
 {
-    static const std::vector<std::string> names{"numberDensity", "freeSurface", "surfaceLayer", "spray",
+    static const std::vector<std::string> names{"numberDensity", "freeSurface", "surfaceLayer",  "spray",
                                                 "curvature",     "normal",      "surfaceTension"};
     return names;
 }
@@ -140,16 +140,10 @@ void writeParticleFile(const std::filesystem::path& file, const particles& p, co
     addScalarArray<vtkDoubleArray>(pd, "pressure", p.pressure);
     // Optional fields, written when in use and chosen (derived each step, so a restart does not read them).
     auto write = [&](const char* name, const auto& field)
-    {
-        return !field.empty()
-               && (!optional || std::find(optional->begin(), optional->end(), name) != optional->end());
-    };
-    if (write("numberDensity", p.numberDensity))
-        addScalarArray<vtkDoubleArray>(pd, "numberDensity", p.numberDensity);
-    if (write("freeSurface", p.freeSurface))
-        addScalarArray<vtkUnsignedCharArray>(pd, "freeSurface", p.freeSurface);
-    if (write("surfaceLayer", p.surfaceLayer))
-        addScalarArray<vtkUnsignedCharArray>(pd, "surfaceLayer", p.surfaceLayer);
+    { return !field.empty() && (!optional || std::find(optional->begin(), optional->end(), name) != optional->end()); };
+    if (write("numberDensity", p.numberDensity)) addScalarArray<vtkDoubleArray>(pd, "numberDensity", p.numberDensity);
+    if (write("freeSurface", p.freeSurface)) addScalarArray<vtkUnsignedCharArray>(pd, "freeSurface", p.freeSurface);
+    if (write("surfaceLayer", p.surfaceLayer)) addScalarArray<vtkUnsignedCharArray>(pd, "surfaceLayer", p.surfaceLayer);
     if (write("spray", p.spray)) addScalarArray<vtkUnsignedCharArray>(pd, "spray", p.spray);
     if (write("curvature", p.curvature)) addScalarArray<vtkDoubleArray>(pd, "curvature", p.curvature);
     if (write("normal", p.normal)) addVectorArray(pd, "normal", p.normal);
