@@ -20,10 +20,14 @@ void mpsSolver::updateNeighbours(bool reorder)
 
 void mpsSolver::predictor()
 {
+    if (waveMaker_)
+    {
+        phaseTimers::scope timer(timers_, phaseTimers::waveMaker);
+        // The paddle goes where its motion has it at the end of the step, so n* sees it there.
+        waveMaker_->move(particles_, time_);
+    }
     {
         phaseTimers::scope timer(timers_, phaseTimers::explicitTerms);
-        // The paddle goes where its motion has it at the end of the step, so n* sees it there.
-        if (waveMaker_) waveMaker_->move(particles_, time_);
         stepStartVelocity_ = particles_.velocity;
         // u* = u + dt (nu lap u + g), r* = r + dt u*  (paper eq. 1 without the pressure term)
         std::vector<vector> lapU;
@@ -40,14 +44,26 @@ void mpsSolver::predictor()
                             if (!lapU.empty()) a += props_.nu * lapU[i];
                             if (surfaceTension_) a += particles_.surfaceTension[i];
                             particles_.velocity[i] += dt * a;
-                            if (dampingZone_)
-                                particles_.velocity[i] *= dampingZone_->factor(particles_.position[i].x(), dt);
+                            if (!dampingZone_) particles_.position[i] += dt * particles_.velocity[i];
+                        });
+    }
+    if (dampingZone_)
+    {
+        // A pass of its own, so that its cost shows; u* is damped before r* moves with it.
+        phaseTimers::scope timer(timers_, phaseTimers::dampingZone);
+        const scalar dt = deltaT_;
+        forEachParticle(particles_.size(),
+                        [&](std::size_t i)
+                        {
+                            if (particles_.type[i] != particleType::fluid) return;
+                            particles_.velocity[i] *= dampingZone_->factor(particles_.position[i].x(), dt);
                             particles_.position[i] += dt * particles_.velocity[i];
                         });
-        if (collision_)
-        {
-            collision_->apply(particles_, list_, dt);
-        }
+    }
+    if (collision_)
+    {
+        phaseTimers::scope timer(timers_, phaseTimers::explicitTerms);
+        collision_->apply(particles_, list_, deltaT_);
     }
 
     // The Verlet list stays valid while no particle has moved more than skin/2.

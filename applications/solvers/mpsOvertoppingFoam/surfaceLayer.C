@@ -44,6 +44,7 @@ void mpsSolver::markOutputLayers()
     const bool layer = surfaceLayerOutput_ && !surfaceTension_ && writes("surfaceLayer");
     const bool spray = sprayOutput_ && writes("spray");
     if (!auxiliaryCells_ || (!layer && !spray)) return;
+    phaseTimers::scope timer(timers_, phaseTimers::surfaceClassification);
     neighbourList cellList;
     cellList.build(particles_.position, auxiliaryCells_->reach(spray ? 2 : 1) * (1.0 + 1e-9));
     if (layer) auxiliaryCells_->markSurfaceLayer(particles_, cellList, particles_.surfaceLayer);

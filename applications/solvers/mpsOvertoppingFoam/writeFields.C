@@ -9,8 +9,8 @@ using namespace mps;
 
 void mpsSolver::writeFields()
 {
-    phaseTimers::scope timer(timers_, phaseTimers::output);
     markOutputLayers();
+    phaseTimers::scope timer(timers_, phaseTimers::output);
     const std::string name = timeName(time_, control_.timePrecision);
     info_.time = time_;
     writeTimeDirectory(caseDir_, name, particles_, info_,

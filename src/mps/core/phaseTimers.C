@@ -13,7 +13,6 @@ void phaseTimers::report(std::ostream& os, long steps, std::size_t particles) co
     os << "Phase                         seconds   us/particle-step   share\n";
     for (int p = 0; p < nPhases; ++p)
     {
-        if (p == surfaceTension && seconds_[p] == 0.0) continue; // not in this scene
         os << std::left << std::setw(28) << names[p] << std::right << std::fixed << std::setprecision(3)
            << std::setw(10) << seconds_[p] << std::setw(19) << 1e6 * seconds_[p] / particleSteps << std::setw(7)
            << std::setprecision(1) << (total > 0 ? 100.0 * seconds_[p] / total : 0.0) << " %\n";

@@ -4,7 +4,8 @@ Class
 
 Description
     Wall time spent in each phase of the MPS step, for the end-of-run report
-    and the benchmark.
+    and the benchmark. Every phase is reported, so that a module a case does
+    not use shows that it costs nothing (0.000). Scopes do not nest.
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -26,17 +27,30 @@ public:
         explicitTerms,
         freeSurface,
         surfaceTension,
+        waveMaker,
+        dampingZone,
         assembly,
         preconditioner,
         solve,
         correction,
+        surfaceClassification,
         output,
         nPhases
     };
 
-    static constexpr std::array<std::string_view, nPhases> names{
-        "neighbour search", "number density/operators", "explicit terms", "free surface", "surface tension",
-        "PPE assembly",     "preconditioner set-up",    "Krylov solve",   "correction",   "output"};
+    static constexpr std::array<std::string_view, nPhases> names{"neighbour search",
+                                                                 "number density/operators",
+                                                                 "explicit terms",
+                                                                 "free surface",
+                                                                 "surface tension",
+                                                                 "wave maker",
+                                                                 "damping zone",
+                                                                 "PPE assembly",
+                                                                 "preconditioner set-up",
+                                                                 "Krylov solve",
+                                                                 "correction",
+                                                                 "spray/surface layer",
+                                                                 "output"};
 
     void add(phase p, double seconds) { seconds_[p] += seconds; }
     double seconds(phase p) const { return seconds_[p]; }
