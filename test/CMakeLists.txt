@@ -14,6 +14,7 @@ add_executable(unitTests
   unit/auxiliaryCellTest.C
   unit/waveMakerTest.C
   unit/functionObjectsTest.C
+  unit/particleGeneratorTest.C
 )
 target_link_libraries(unitTests PRIVATE mpsCore mpsPressure GTest::gtest)
 target_compile_definitions(unitTests PRIVATE MPS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
@@ -114,4 +115,5 @@ stability_test(jetImpact jetImpact stable)
 stability_test(thrownOut thrownOut diagnosis)
 stability_test(thrownOutRemoved thrownOut stable mpsSchemes.leaving remove)
 stability_test(sealedTank sealedTank stable)
+# test/stability/closedTank, sealed on every side, is unstable and not yet in the suite (doc/stability.md).
 stability_test(thinSheet thinSheet stable)

@@ -155,6 +155,9 @@ scalar particleGenerator::depth(const region& r, const vector& x)
     // Polyline: nearest segment; where two segments are equally near (a corner), the one on which x
     // lies most clearly to one side decides the side.
     const std::size_t nSeg = r.points.size() - 1;
+    // A polyline back at its first point (a closed tank) has no free ends: its closing corner is a
+    // corner like the others.
+    const bool closed = (r.points.front() - r.points.back()).norm() <= 1e-12 * (r.points[1] - r.points[0]).norm();
     scalar best = std::numeric_limits<scalar>::max();
     scalar bestSide = 0.0;
     bool beyondEnd = false;
@@ -171,7 +174,7 @@ scalar particleGenerator::depth(const region& r, const vector& x)
         {
             best = d;
             bestSide = side;
-            beyondEnd = (s == 0 && t < 0.0) || (s == nSeg - 1 && t > 1.0);
+            beyondEnd = !closed && ((s == 0 && t < 0.0) || (s == nSeg - 1 && t > 1.0));
         }
     }
     // No rounded caps beyond the free ends of the polyline.

@@ -1,0 +1,66 @@
+// mpsParticleGen's geometry: a closed polyline has solid at its closing corner like at its others;
+// a fluid region's initial velocity.
+#include "boundary/particleGenerator/particleGenerator.H"
+#include "io/particleFile.H"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <filesystem>
+#include <fstream>
+
+using namespace mps;
+
+namespace
+{
+particles generateFrom(const std::string& name, const std::string& particleDict)
+{
+    const auto dir = std::filesystem::temp_directory_path() / ("mpsParticleGenTest" + name);
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir / "system");
+    std::ofstream(dir / "system/particleDict") << particleDict;
+    particleFileInfo info;
+    particles p = particleGenerator(dir).generate(info);
+    std::filesystem::remove_all(dir);
+    return p;
+}
+} // namespace
+
+// A box tank drawn as one polyline back at its first point (0, 0), solid outside: the solid
+// particles beyond each of the four corners are as many at (0, 0) as at the others.
+TEST(particleGenerator, closedPolylineHasItsClosingCorner)
+{
+    const particles p = generateFrom("closed", "particleSpacing: 0.005\n"
+                                               "fluid:\n  - {name: water, type: box, min: [0, 0], max: [0.1, 0.1]}\n"
+                                               "walls:\n  - {name: box, type: polyline, solid: left,\n"
+                                               "     points: [[0, 0], [0, 0.1], [0.1, 0.1], [0.1, 0], [0, 0]]}\n");
+    std::array<int, 4> corner{};
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (p.type[i] == particleType::fluid) continue;
+        const vector& x = p.position[i];
+        if (x.x() < 0 && x.y() < 0) ++corner[0];
+        if (x.x() < 0 && x.y() > 0.1) ++corner[1];
+        if (x.x() > 0.1 && x.y() > 0.1) ++corner[2];
+        if (x.x() > 0.1 && x.y() < 0) ++corner[3];
+    }
+    EXPECT_GT(corner[1], 0);
+    EXPECT_EQ(corner[0], corner[1]) << "the closing corner (0, 0) is open";
+    EXPECT_EQ(corner[2], corner[1]);
+    EXPECT_EQ(corner[3], corner[1]);
+}
+
+TEST(particleGenerator, fluidRegionStartsWithItsVelocity)
+{
+    const particles p = generateFrom("velocity", "particleSpacing: 0.01\n"
+                                                 "fluid:\n"
+                                                 "  - {name: jet, type: box, min: [0, 0], max: [0.05, 0.02], "
+                                                 "velocity: [5, -1]}\n"
+                                                 "  - {name: pool, type: box, min: [0.1, 0], max: [0.15, 0.02]}\n");
+    ASSERT_EQ(p.size(), 20u);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const vector expected = p.position[i].x() < 0.06 ? vector(5, -1) : vector(0, 0);
+        EXPECT_EQ(p.velocity[i], expected) << "particle " << i;
+    }
+}
