@@ -205,7 +205,8 @@ def read_table(dat):
 def main():
     parser = argparse.ArgumentParser(prog="mpsErrorVsTime", description=__doc__.split("\n")[0],
                                      formatter_class=argparse.RawDescriptionHelpFormatter,
-                                     epilog="\n".join(__doc__.split("\n")[2:]))
+                                     epilog="\n".join(__doc__.split("\n")[2:]), add_help=False)
+    parser.add_argument("-help", "-h", "--help", action="help", help="print this help and exit")
     parser.add_argument("-case", default="damBreak", choices=sorted(CASES))
     parser.add_argument("-resolutions", help="comma-separated N (default: the case's)")
     parser.add_argument("-solutions", help="comma-separated system/mpsSolution files (default: the tutorial's)")
