@@ -115,5 +115,8 @@ stability_test(jetImpact jetImpact stable)
 stability_test(thrownOut thrownOut diagnosis)
 stability_test(thrownOutRemoved thrownOut stable mpsSchemes.leaving remove)
 stability_test(sealedTank sealedTank stable)
-# test/stability/closedTank, sealed on every side, is unstable and not yet in the suite (doc/stability.md).
+# Sealed on every side: the PPE is pinned at one particle. Under the number-density source it
+# gains energy without bound (doc/stability.md), so the case uses the mixed source, and the
+# solver warns when it meets such a cluster under the number-density one.
+stability_test(closedTank closedTank stable)
 stability_test(thinSheet thinSheet stable)

@@ -158,4 +158,5 @@ private:
     int ppeMaxIterations_ = 0;
     long ppeNotConverged_ = 0;
     long neighbourRebuilds_ = 0;
+    bool warnedSealedCluster_ = false;
 };

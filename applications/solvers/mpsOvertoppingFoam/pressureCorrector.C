@@ -67,6 +67,15 @@ void mpsSolver::pressureCorrector()
     {
         std::cout << "    " << system.referencedClusters
                   << " cluster(s) without a free-surface particle: pressure referenced to p = 0 at one particle\n";
+        if (source_.type == pressure::sourceSettings::sourceType::numberDensity && !warnedSealedCluster_)
+        {
+            // Measured: a tank sealed on every side gains kinetic energy without bound under this
+            // source, and stays at rest under the mixed one (doc/stability.md).
+            std::cout << "--> warning: water enclosed with no free surface is unstable under the number-density\n"
+                         "    source of the PPE (its kinetic energy grows); set pressurePoisson.source: mixed in\n"
+                         "    system/mpsSchemes (doc/stability.md). Said once.\n";
+            warnedSealedCluster_ = true;
+        }
     }
     if (!result.converged)
     {
