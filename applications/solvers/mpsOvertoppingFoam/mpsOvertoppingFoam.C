@@ -125,8 +125,8 @@ int mpsSolver::run()
                     std::ostringstream s;
                     s << "particle " << fastestAccelerated_ << " (fluid) was accelerated by " << maxAcceleration_
                       << " m/s^2 in the step to time " << time_ << " s, which limits deltaT to "
-                      << control_.maxAccelerationNumber * std::sqrt(disc_.l0 / maxAcceleration_) << " s, not "
-                      << deltaT_ << " s (maxAccelerationNumber " << control_.maxAccelerationNumber << ")";
+                      << accelerationLimit(control_, maxAcceleration_) << " s, not " << deltaT_
+                      << " s (maxAccelerationNumber " << control_.maxAccelerationNumber << ")";
                     if (attempt == maxAttempts)
                         throw blowUp(s.str() + "; the step was repeated " + std::to_string(maxAttempts - 1)
                                      + " times with a shorter deltaT and still broke the limit");

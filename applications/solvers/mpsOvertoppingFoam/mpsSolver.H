@@ -65,6 +65,8 @@ private:
     //- The step limits that keep the scheme stable at fluid speed uMax and acceleration aMax:
     //  Courant, viscous diffusion, capillary waves (surface tension on), acceleration
     std::vector<deltaTLimit> stabilityLimits(const mps::timeControl& control, mps::scalar uMax, mps::scalar aMax) const;
+    //- dt <= maxAccelerationNumber sqrt(l0 / aMax) (infinite for aMax = 0)
+    mps::scalar accelerationLimit(const mps::timeControl& control, mps::scalar aMax) const;
     mps::scalar maxFluidSpeed() const;
     //- A fixed deltaT (adjustTimeStep false) over a limit the run will meet is an input error
     void checkFixedDeltaT(const mps::timeControl& control) const;

@@ -9,6 +9,12 @@
 
 using namespace mps;
 
+scalar mpsSolver::accelerationLimit(const timeControl& control, scalar aMax) const
+{
+    return aMax > 0.0 ? control.maxAccelerationNumber * std::sqrt(disc_.l0 / aMax)
+                      : std::numeric_limits<scalar>::infinity();
+}
+
 std::vector<mpsSolver::deltaTLimit> mpsSolver::stabilityLimits(const timeControl& control, scalar uMax,
                                                                scalar aMax) const
 {
@@ -17,7 +23,7 @@ std::vector<mpsSolver::deltaTLimit> mpsSolver::stabilityLimits(const timeControl
         {uMax > 0.0 ? control.maxCo * disc_.l0 / uMax : inf, "Courant"},
         {props_.nu > 0.0 ? 0.2 * disc_.l0 * disc_.l0 / props_.nu : inf, "viscous"},
         {surfaceTension_ ? surfaceTension_->capillaryDeltaT(props_.rho) : inf, "capillary"},
-        {aMax > 0.0 ? control.maxAccelerationNumber * std::sqrt(disc_.l0 / aMax) : inf, "acceleration"},
+        {accelerationLimit(control, aMax), "acceleration"},
     };
 }
 
@@ -68,8 +74,7 @@ void mpsSolver::setDeltaT()
 
 bool mpsSolver::tooStiff() const
 {
-    if (!control_.adjustTimeStep || !(maxAcceleration_ > 0.0)) return false;
-    return deltaT_ > control_.maxAccelerationNumber * std::sqrt(disc_.l0 / maxAcceleration_);
+    return control_.adjustTimeStep && deltaT_ > accelerationLimit(control_, maxAcceleration_);
 }
 
 void mpsSolver::checkFixedDeltaT(const timeControl& control) const
