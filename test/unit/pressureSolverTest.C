@@ -156,6 +156,35 @@ TEST(pressureSolver, solvesASystemAssembledIntoItsStorage)
     EXPECT_EQ(x, y);
 }
 
+// The entry arrays are kept across steps: the one the preconditioner's matrix holds is not written
+// over, and one that no matrix holds any more is used again (the steps' systems are solved as if
+// each had arrays of its own).
+TEST(pressureSolver, usesItsEntryArraysAgainOnceNoMatrixHoldsThem)
+{
+    const std::string text = "solvers:\n  p:\n    solver: CG\n    tolerance: 1e-10\n    preconditioner:\n"
+                             "      type: MueLu\n      reuse: {maxSteps: 3}\n";
+    pressure::pressureSolver pooled(dictionary::parse(text, "mpsSolution"));
+    pressure::pressureSolver plainSolver(dictionary::parse(text, "mpsSolution"));
+    neighbourList list;
+    std::vector<const double*> arrays;
+    for (int step = 0; step < 4; ++step)
+    {
+        const double drift = 0.1 * step;
+        const auto system = hydrostaticLikeSystem(list, drift, 0, pooled.newEntryStorage());
+        const auto plain = hydrostaticLikeSystem(list, drift);
+        arrays.push_back(system.values.data());
+        std::vector<double> x(system.size(), 0.0), y(plain.size(), 0.0);
+        EXPECT_TRUE(pooled.solve(system, x).converged);
+        plainSolver.solve(plain, y);
+        EXPECT_EQ(x, y) << "step " << step;
+    }
+    // Step 1 is assembled while the preconditioner holds step 0's matrix; from then on that one and
+    // step 1's are used in turn (the preconditioner is kept, so it holds step 0's until it is rebuilt).
+    EXPECT_NE(arrays[1], arrays[0]);
+    EXPECT_EQ(arrays[2], arrays[1]);
+    EXPECT_EQ(arrays[3], arrays[1]);
+}
+
 TEST(pressureSolver, rejectsANegativeReuseCount)
 {
     EXPECT_THROW(

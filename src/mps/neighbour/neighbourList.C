@@ -64,6 +64,18 @@ struct cellGrid
     std::int64_t total() const { return count.prod(); }
 };
 
+//- Resize to `size`; when that needs more room, the old array goes first and the new one has 1/16
+//  to spare (a plain resize would double the capacity, and hold both arrays while it copies)
+void resizeWithSlack(std::vector<std::int32_t>& v, std::size_t size)
+{
+    if (size > v.capacity())
+    {
+        v = std::vector<std::int32_t>();
+        v.reserve(size + size / 16);
+    }
+    v.resize(size);
+}
+
 } // namespace
 
 std::vector<std::int32_t> neighbourList::sortByCell(const std::vector<vector>& position,
@@ -173,13 +185,13 @@ void neighbourList::build(const std::vector<vector>& position, scalar radius, ne
                     });
     offsets_.assign(n + 1, 0);
     std::partial_sum(count.begin(), count.end(), offsets_.begin());
-    indices_.resize(offsets_[n]);
+    resizeWithSlack(indices_, offsets_[n]);
     if (near)
     {
         near->radius_ = nearRadius;
         near->offsets_.assign(n + 1, 0);
         std::partial_sum(nearCount.begin(), nearCount.end(), near->offsets_.begin());
-        near->indices_.resize(near->offsets_[n]);
+        resizeWithSlack(near->indices_, near->offsets_[n]);
     }
     forEachParticle(n,
                     [&](std::size_t i)

@@ -1,6 +1,7 @@
 // The one translation unit that includes Trilinos (compiling it takes ~20 s).
 #include "pressure/pressureSolver.H"
 
+#include "core/memoryUsage.H"
 #include "io/dictionary.H"
 
 #include <BelosLinearProblem.hpp>
@@ -18,6 +19,8 @@
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace mps::pressure
 {
@@ -75,17 +78,67 @@ using rowMapView = matrixType::local_graph_device_type::row_map_type::non_const_
 using entriesView = matrixType::local_graph_device_type::entries_type::non_const_type;
 using valuesView = matrixType::local_matrix_device_type::values_type;
 
+//- Entry arrays kept across steps. The matrix changes size a little every step; arrays allocated
+//  anew each time scatter the heap, and the resident memory grows with the length of the run. A
+//  buffer is free when no matrix holds a view of it any more (the pool's own views are its only
+//  references); at most two are in use at once: the kept preconditioner's matrix and the next one.
+struct entryPool
+{
+    struct buffer
+    {
+        entriesView columns;
+        valuesView values;
+        bool isFree() const { return columns.use_count() == 1 && values.use_count() == 1; }
+    };
+    std::vector<buffer> buffers;
+
+    //- Let go of the buffers no matrix holds
+    void releaseFree()
+    {
+        buffers.erase(std::remove_if(buffers.begin(), buffers.end(), [](const buffer& b) { return b.isFree(); }),
+                      buffers.end());
+    }
+
+    buffer& take(std::size_t entries)
+    {
+        buffer* spare = nullptr;
+        for (auto& b : buffers)
+        {
+            if (!b.isFree()) continue;
+            if (b.values.extent(0) >= entries) return b;
+            spare = &b;
+        }
+        if (!spare) spare = &buffers.emplace_back();
+        // Room for the next steps' growth; the old arrays go first (less peak memory).
+        const std::size_t capacity = entries + entries / 16 + 64;
+        *spare = buffer{};
+        spare->columns = entriesView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "columnIndices"), capacity);
+        spare->values = valuesView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "values"), capacity);
+        return *spare;
+    }
+};
+
 //- Entry storage in the views the matrix will be built on (they are reference counted: the
-//  matrix keeps them alive after this goes)
+//  matrix keeps them alive after this goes): the leading part of a pooled buffer, or views of their
+//  own without a pool
 struct kokkosEntries : entryStorage
 {
     entriesView columnView;
     valuesView valueView;
+    std::shared_ptr<entryPool> pool;
 
     void allocate(std::size_t entries) override
     {
-        columnView = entriesView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "columnIndices"), entries);
-        valueView = valuesView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "values"), entries);
+        if (!pool)
+        {
+            columnView = entriesView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "columnIndices"), entries);
+            valueView = valuesView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "values"), entries);
+            return;
+        }
+        const entryPool::buffer& b = pool->take(entries);
+        const auto leading = std::make_pair(std::size_t{0}, entries);
+        columnView = Kokkos::subview(b.columns, leading);
+        valueView = Kokkos::subview(b.values, leading);
     }
     std::int32_t* columns() override { return columnView.data(); }
     scalar* values() override { return valueView.data(); }
@@ -107,6 +160,7 @@ struct pressureSolver::impl
     Teuchos::RCP<Teuchos::ParameterList> preconditionerParameters = Teuchos::rcp(new Teuchos::ParameterList);
     Teuchos::RCP<const Teuchos::Comm<int>> comm = Tpetra::getDefaultComm();
     Belos::SolverFactory<scalar, multiVectorType, operatorType> factory;
+    std::shared_ptr<entryPool> entries = std::make_shared<entryPool>();
 
     // Reuse of the preconditioner across solves whose rows are the same particles. M was built
     // from an earlier matrix; it is still a fixed symmetric positive definite operator, so the
@@ -125,7 +179,13 @@ struct pressureSolver::impl
     void newPreconditioner(const Teuchos::RCP<matrixType>& A)
     {
         M = Teuchos::null;
+        // The set-up's transients are the peak of the run. They get the pages of the entry arrays
+        // no matrix holds now, and of all other free memory, given back first; what they free goes
+        // back too. A preconditioner is built every few steps, so the page faults this costs are few.
+        entries->releaseFree();
+        returnFreedMemory();
         M = buildPreconditioner(A);
+        returnFreedMemory();
         preconditionerAge = 0;
     }
     //- The error of a Krylov breakdown that a new preconditioner did not cure
@@ -265,7 +325,12 @@ pressureSolver::pressureSolver(const dictionary& solution) : impl_(std::make_uni
 
 pressureSolver::~pressureSolver() = default;
 
-std::shared_ptr<entryStorage> pressureSolver::newEntryStorage() const { return std::make_shared<kokkosEntries>(); }
+std::shared_ptr<entryStorage> pressureSolver::newEntryStorage() const
+{
+    auto storage = std::make_shared<kokkosEntries>();
+    storage->pool = impl_->entries;
+    return storage;
+}
 
 std::string pressureSolver::description() const { return impl_->solverName + " + " + impl_->preconditionerType; }
 
