@@ -7,6 +7,7 @@ add_executable(unitTests
   unit/operatorsTest.C
   unit/poissonSystemTest.C
   unit/pressureSolverTest.C
+  unit/memoryUsageTest.C
   unit/dictionaryTest.C
   unit/particleFileTest.C
   unit/neighbourListTest.C

@@ -147,6 +147,7 @@ int mpsSolver::run()
             }
             break;
         }
+        if (index_ == startIndex_ + 1) firstStepFileBytes_ = fileBackedResidentBytes();
 
         for (auto& f : functionObjects_) f->execute(particles_, time_, deltaT_);
         rereadControlDict();
@@ -174,11 +175,18 @@ int mpsSolver::run()
               << "Steps repeated with a shorter deltaT (acceleration limit): " << rejectedSteps_ << "\n"
               << "Fluid particles: " << particles_.count(particleType::fluid) << " at the end, " << removedParticles_
               << " removed on leaving the domain\n";
+    // Per particle: the peak above start-up, and the same without the code first run in the first
+    // step (the solvers' libraries), which does not grow with the particles: the data.
     const std::size_t peak = peakResidentBytes();
     const std::size_t aboveStartup = peak > startupResidentBytes_ ? peak - startupResidentBytes_ : 0;
+    const std::size_t code = firstStepFileBytes_ > startupFileBytes_ ? firstStepFileBytes_ - startupFileBytes_ : 0;
+    const std::size_t data = aboveStartup > code ? aboveStartup - code : 0;
+    const double perParticle = particles_.size() ? 1.0 / double(particles_.size()) : 0.0;
     std::cout << "Peak memory: " << peak / 1048576.0 << " MiB resident, " << aboveStartup / 1048576.0
               << " MiB above the " << startupResidentBytes_ / 1048576.0 << " MiB of the libraries at start-up ("
-              << (particles_.size() ? double(aboveStartup) / particles_.size() : 0.0) << " bytes/particle)\n";
+              << double(aboveStartup) * perParticle << " bytes/particle); without the " << code / 1048576.0
+              << " MiB of code first run in the first step, data: " << double(data) * perParticle
+              << " bytes/particle\n";
     timers_.report(std::cout, steps, particles_.size());
     return 0;
 }

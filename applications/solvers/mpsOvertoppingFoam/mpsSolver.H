@@ -160,6 +160,10 @@ private:
     // Statistics
     //- Resident memory before the case was read: libraries, MPI, Kokkos [bytes]
     std::size_t startupResidentBytes_ = mps::residentBytes();
+    //- Of the resident memory, pages of files (code and libraries): at start-up, and once the first
+    //  step has run the code of every phase (the Trilinos solvers' code is paged in then) [bytes]
+    std::size_t startupFileBytes_ = mps::fileBackedResidentBytes();
+    std::size_t firstStepFileBytes_ = 0;
     mps::phaseTimers timers_;
     long ppeIterations_ = 0;
     int ppeMaxIterations_ = 0;

@@ -3,6 +3,7 @@
 #include <fstream>
 #include <limits>
 #include <malloc.h>
+#include <string>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -31,6 +32,19 @@ std::size_t residentBytes()
     std::size_t sizePages = 0, residentPages = 0;
     if (!(statm >> sizePages >> residentPages)) return 0;
     return residentPages * static_cast<std::size_t>(sysconf(_SC_PAGESIZE));
+}
+
+std::size_t fileBackedResidentBytes()
+{
+    std::ifstream status("/proc/self/status");
+    std::string key;
+    std::size_t kiB = 0;
+    while (status >> key)
+    {
+        if (key == "RssFile:" && status >> kiB) return kiB * 1024;
+        status.ignore(std::numeric_limits<std::streamsize>::max(), '\n');
+    }
+    return 0;
 }
 
 } // namespace mps

@@ -1,7 +1,7 @@
 /*---------------------------------------------------------------------------*\
 Description
     Resident memory of this process, for the run summary and the benchmark's
-    bytes per particle (Linux: getrusage and /proc/self/statm).
+    bytes per particle (Linux: getrusage, /proc/self/statm and /proc/self/status).
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -25,5 +25,9 @@ std::size_t peakResidentBytes();
 
 //- Resident set size now [bytes]; 0 where /proc is not available
 std::size_t residentBytes();
+
+//- The part of the resident set that is pages of files: code and data of the executable and the
+//  libraries, paged in when first used [bytes]; 0 where /proc is not available
+std::size_t fileBackedResidentBytes();
 
 } // namespace mps
