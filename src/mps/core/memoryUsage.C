@@ -17,8 +17,6 @@ void retainFreedMemory()
     mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
 }
 
-void returnFreedMemory() { malloc_trim(0); }
-
 std::size_t peakResidentBytes()
 {
     rusage usage{};

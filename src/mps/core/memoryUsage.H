@@ -15,11 +15,6 @@ namespace mps
 //  back (munmap) and the next step would page-fault it in again, which cost a quarter of the run.
 void retainFreedMemory();
 
-//- Give the free pages in the heap back to the kernel now (glibc's malloc_trim). Called around the
-//  rare big set-ups (a new preconditioner), whose transients are the peak of a run: freed memory
-//  that stays resident there would count on top of them.
-void returnFreedMemory();
-
 //- Largest resident set size the process has had so far [bytes]
 std::size_t peakResidentBytes();
 

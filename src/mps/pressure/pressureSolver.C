@@ -1,7 +1,6 @@
 // The one translation unit that includes Trilinos (compiling it takes ~20 s).
 #include "pressure/pressureSolver.H"
 
-#include "core/memoryUsage.H"
 #include "io/dictionary.H"
 
 #include <BelosLinearProblem.hpp>
@@ -92,13 +91,6 @@ struct entryPool
     };
     std::vector<buffer> buffers;
 
-    //- Let go of the buffers no matrix holds
-    void releaseFree()
-    {
-        buffers.erase(std::remove_if(buffers.begin(), buffers.end(), [](const buffer& b) { return b.isFree(); }),
-                      buffers.end());
-    }
-
     buffer& take(std::size_t entries)
     {
         buffer* spare = nullptr;
@@ -179,13 +171,7 @@ struct pressureSolver::impl
     void newPreconditioner(const Teuchos::RCP<matrixType>& A)
     {
         M = Teuchos::null;
-        // The set-up's transients are the peak of the run. They get the pages of the entry arrays
-        // no matrix holds now, and of all other free memory, given back first; what they free goes
-        // back too. A preconditioner is built every few steps, so the page faults this costs are few.
-        entries->releaseFree();
-        returnFreedMemory();
         M = buildPreconditioner(A);
-        returnFreedMemory();
         preconditionerAge = 0;
     }
     //- The error of a Krylov breakdown that a new preconditioner did not cure
