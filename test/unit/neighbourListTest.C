@@ -1,4 +1,5 @@
 // Cell-list neighbour search against brute force; the cell ordering is a permutation.
+#include "core/parallel.H"
 #include "neighbour/neighbourList.H"
 
 #include <gtest/gtest.h>
@@ -56,6 +57,35 @@ TEST(neighbourList, nearListHoldsThePairsWithinItsRadiusInTheWiderOrder)
         EXPECT_EQ(std::set<std::int32_t>(found.begin(), found.end()), std::set<std::int32_t>(d.begin(), d.end()))
             << "particle " << i;
     }
+}
+
+// Built again as the particles move (the list grows and shrinks) and on any thread count, the lists
+// are the same arrays: blocks of particles are joined in order.
+TEST(neighbourList, isTheSameOnEveryThreadCountAndRebuild)
+{
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<vector> x(3000);
+    for (auto& xi : x) xi = vector(u(rng), 0.5 * u(rng));
+    const int threads = threadCount();
+    for (double squeeze : {1.0, 0.8, 1.1})
+    {
+        for (auto& xi : x) xi.y() *= squeeze; // denser, then sparser: more and fewer pairs
+        neighbourList serialWide, serialNear;
+        setThreadCount(1);
+        serialWide.build(x, 0.05, serialNear, 0.03);
+        for (int t : {2, 3})
+        {
+            setThreadCount(t);
+            static neighbourList wide, near; // kept across the loop: rebuilt, not new
+            wide.build(x, 0.05, near, 0.03);
+            EXPECT_EQ(wide.offsets(), serialWide.offsets()) << t << " threads";
+            EXPECT_EQ(wide.indices(), serialWide.indices()) << t << " threads";
+            EXPECT_EQ(near.offsets(), serialNear.offsets()) << t << " threads";
+            EXPECT_EQ(near.indices(), serialNear.indices()) << t << " threads";
+        }
+    }
+    setThreadCount(threads);
 }
 
 TEST(neighbourList, sortByCellIsADeterministicPermutation)

@@ -8,6 +8,10 @@ Description
 
 #include <cstddef>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 namespace mps
 {
 
@@ -18,6 +22,38 @@ template <class Kernel> void forEachParticle(std::size_t n, Kernel&& kernel)
     for (long i = 0; i < count; ++i)
     {
         kernel(static_cast<std::size_t>(i));
+    }
+}
+
+//- Threads a loop may use (1 without OpenMP)
+inline int threadCount()
+{
+#ifdef _OPENMP
+    return omp_get_max_threads();
+#else
+    return 1;
+#endif
+}
+
+//- Use this many threads from now on (no effect without OpenMP)
+inline void setThreadCount([[maybe_unused]] int threads)
+{
+#ifdef _OPENMP
+    omp_set_num_threads(threads);
+#endif
+}
+
+//- Split [0, n) into `blocks` contiguous ranges, in order, and call kernel(block, begin, end) once
+//  for each, the blocks in parallel: for loops whose output per particle has no fixed place
+//  (appended to a buffer of the block, joined in block order afterwards).
+template <class Kernel> void forEachBlock(std::size_t n, int blocks, Kernel&& kernel)
+{
+#pragma omp parallel for schedule(static, 1)
+    for (int b = 0; b < blocks; ++b)
+    {
+        const auto nb = static_cast<std::size_t>(blocks);
+        const auto ub = static_cast<std::size_t>(b);
+        kernel(b, n * ub / nb, n * (ub + 1) / nb);
     }
 }
 

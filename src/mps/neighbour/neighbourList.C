@@ -64,18 +64,6 @@ struct cellGrid
     std::int64_t total() const { return count.prod(); }
 };
 
-//- Resize to `size`; when that needs more room, the old array goes first and the new one has 1/16
-//  to spare (a plain resize would double the capacity, and hold both arrays while it copies)
-void resizeWithSlack(std::vector<std::int32_t>& v, std::size_t size)
-{
-    if (size > v.capacity())
-    {
-        v = std::vector<std::int32_t>();
-        v.reserve(size + size / 16);
-    }
-    v.resize(size);
-}
-
 } // namespace
 
 std::vector<std::int32_t> neighbourList::sortByCell(const std::vector<vector>& position,
@@ -166,45 +154,104 @@ void neighbourList::build(const std::vector<vector>& position, scalar radius, ne
         }
     };
 
-    // Two passes, count then fill, both per particle, so they thread without races. The near list
-    // takes the pairs closer than nearRadius in the same visit, in the same order.
+    // One pass: each thread takes a block of particles in order and appends their neighbours to a
+    // buffer of its own (block 0's is the list's own array); the blocks are joined in order, so the
+    // list is the same for any thread count. The near list takes the pairs closer than nearRadius
+    // in the same visit, in the same order.
     const scalar near2 = nearRadius * nearRadius;
-    std::vector<std::int64_t> count(n + 1, 0), nearCount(near ? n + 1 : 0, 0);
-    forEachParticle(n,
-                    [&](std::size_t i)
-                    {
-                        std::int64_t c = 0, cNear = 0;
-                        forEachCandidate(i,
-                                         [&](std::int32_t, scalar d2)
-                                         {
-                                             ++c;
-                                             cNear += d2 < near2;
-                                         });
-                        count[i + 1] = c;
-                        if (near) nearCount[i + 1] = cNear;
-                    });
-    offsets_.assign(n + 1, 0);
-    std::partial_sum(count.begin(), count.end(), offsets_.begin());
-    resizeWithSlack(indices_, offsets_[n]);
+    const int blocks =
+        static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threadCount()), std::max<std::size_t>(n, 1)));
+    // The sizes of the last list reserve the buffers; a first build counts them (growing by
+    // doubling would leave the heap with the list's size twice over in free pieces).
+    std::size_t expected = indices_.size(), expectedNear = near ? near->indices_.size() : 0;
+    if (expected == 0)
+    {
+        std::vector<std::size_t> counts(2 * static_cast<std::size_t>(blocks), 0);
+        forEachBlock(n, blocks,
+                     [&](int b, std::size_t begin, std::size_t end)
+                     {
+                         for (std::size_t i = begin; i < end; ++i)
+                             forEachCandidate(i,
+                                              [&](std::int32_t, scalar d2)
+                                              {
+                                                  ++counts[2 * b];
+                                                  counts[2 * b + 1] += d2 < near2;
+                                              });
+                     });
+        for (int b = 0; b < blocks; ++b)
+        {
+            expected += counts[2 * b];
+            expectedNear += counts[2 * b + 1];
+        }
+    }
+    std::vector<std::vector<std::int32_t>> wide(blocks), close(near ? blocks : 0);
+    wide[0].swap(indices_);
+    if (near) close[0].swap(near->indices_);
+    offsets_.resize(n + 1);
     if (near)
     {
         near->radius_ = nearRadius;
-        near->offsets_.assign(n + 1, 0);
-        std::partial_sum(nearCount.begin(), nearCount.end(), near->offsets_.begin());
-        resizeWithSlack(near->indices_, near->offsets_[n]);
+        near->offsets_.resize(n + 1);
     }
-    forEachParticle(n,
-                    [&](std::size_t i)
-                    {
-                        std::int64_t k = offsets_[i];
-                        std::int64_t kNear = near ? near->offsets_[i] : 0;
-                        forEachCandidate(i,
-                                         [&](std::int32_t j, scalar d2)
-                                         {
-                                             indices_[k++] = j;
-                                             if (near && d2 < near2) near->indices_[kNear++] = j;
-                                         });
-                    });
+    forEachBlock(n, blocks,
+                 [&](int b, std::size_t begin, std::size_t end)
+                 {
+                     // Room for this block's share of the last list: a buffer that has less gets that
+                     // and 1/16 more (growing by doubling would leave garbage twice the list's size).
+                     auto reserveShare = [&](std::vector<std::int32_t>& v, std::size_t total)
+                     {
+                         const std::size_t share = total * (end - begin) / std::max<std::size_t>(n, 1);
+                         if (v.capacity() < share) v.reserve(share + share / 16);
+                     };
+                     auto& w = wide[b];
+                     w.clear();
+                     reserveShare(w, expected);
+                     std::vector<std::int32_t>* c = near ? &close[b] : nullptr;
+                     if (c)
+                     {
+                         c->clear();
+                         reserveShare(*c, expectedNear);
+                     }
+                     for (std::size_t i = begin; i < end; ++i)
+                     {
+                         offsets_[i] = static_cast<std::int64_t>(w.size()); // within the block, for now
+                         if (c) near->offsets_[i] = static_cast<std::int64_t>(c->size());
+                         forEachCandidate(i,
+                                          [&](std::int32_t j, scalar d2)
+                                          {
+                                              w.push_back(j);
+                                              if (c && d2 < near2) c->push_back(j);
+                                          });
+                     }
+                 });
+    // Join the blocks: block b's offsets move up by the sizes of the blocks before it.
+    auto join = [&](std::vector<std::vector<std::int32_t>>& parts, std::vector<std::int64_t>& offsets,
+                    std::vector<std::int32_t>& into)
+    {
+        std::size_t total = 0;
+        for (const auto& part : parts) total += part.size();
+        into.swap(parts[0]);
+        // Too small for all blocks, or grown by doubling (a first build): room for the total and 1/16.
+        if (total > into.capacity() || into.capacity() > total + total / 8)
+        {
+            std::vector<std::int32_t> bigger;
+            bigger.reserve(total + total / 16);
+            bigger.insert(bigger.end(), into.begin(), into.end());
+            into.swap(bigger);
+        }
+        std::size_t base = into.size();
+        for (int b = 1; b < blocks; ++b)
+        {
+            for (std::size_t i = n * static_cast<std::size_t>(b) / static_cast<std::size_t>(blocks);
+                 i < n * static_cast<std::size_t>(b + 1) / static_cast<std::size_t>(blocks); ++i)
+                offsets[i] += static_cast<std::int64_t>(base);
+            into.insert(into.end(), parts[b].begin(), parts[b].end());
+            base += parts[b].size();
+        }
+        offsets[n] = static_cast<std::int64_t>(total);
+    };
+    join(wide, offsets_, indices_);
+    if (near) join(close, near->offsets_, near->indices_);
 }
 
 } // namespace mps
