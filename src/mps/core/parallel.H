@@ -43,18 +43,4 @@ inline void setThreadCount([[maybe_unused]] int threads)
 #endif
 }
 
-//- Split [0, n) into `blocks` contiguous ranges, in order, and call kernel(block, begin, end) once
-//  for each, the blocks in parallel: for loops whose output per particle has no fixed place
-//  (appended to a buffer of the block, joined in block order afterwards).
-template <class Kernel> void forEachBlock(std::size_t n, int blocks, Kernel&& kernel)
-{
-#pragma omp parallel for schedule(static, 1)
-    for (int b = 0; b < blocks; ++b)
-    {
-        const auto nb = static_cast<std::size_t>(blocks);
-        const auto ub = static_cast<std::size_t>(b);
-        kernel(b, n * ub / nb, n * (ub + 1) / nb);
-    }
-}
-
 } // namespace mps

@@ -64,6 +64,30 @@ struct cellGrid
     std::int64_t total() const { return count.prod(); }
 };
 
+//- Resize to `size`; when that needs more room, the old array goes first and the new one has 1/16
+//  to spare (a plain resize would double the capacity, and hold both arrays while it copies)
+void resizeWithSlack(std::vector<std::int32_t>& v, std::size_t size)
+{
+    if (size > v.capacity())
+    {
+        v = std::vector<std::int32_t>();
+        v.reserve(size + size / 16);
+    }
+    v.resize(size);
+}
+
+//- After appending: an array that grew by doubling gets room for its size and 1/16
+void keepSlack(std::vector<std::int32_t>& v)
+{
+    if (v.capacity() > v.size() + v.size() / 8)
+    {
+        std::vector<std::int32_t> fitted;
+        fitted.reserve(v.size() + v.size() / 16);
+        fitted.assign(v.begin(), v.end());
+        v.swap(fitted);
+    }
+}
+
 } // namespace
 
 std::vector<std::int32_t> neighbourList::sortByCell(const std::vector<vector>& position,
@@ -163,104 +187,114 @@ void neighbourList::build(const std::vector<vector>& position, scalar radius, ne
         }
     };
 
-    // One pass: each thread takes a block of particles in order and appends their neighbours to a
-    // buffer of its own (block 0's is the list's own array); the blocks are joined in order, so the
-    // list is the same for any thread count. The near list takes the pairs closer than nearRadius
-    // in the same visit, in the same order.
+    // The near list takes the pairs closer than nearRadius in the same visit, in the same order.
     const scalar near2 = nearRadius * nearRadius;
-    const int blocks =
-        static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threadCount()), std::max<std::size_t>(n, 1)));
-    // The sizes of the last list reserve the buffers; a first build counts them (growing by
-    // doubling would leave the heap with the list's size twice over in free pieces).
-    std::size_t expected = indices_.size(), expectedNear = near ? near->indices_.size() : 0;
-    if (expected == 0)
-    {
-        std::vector<std::size_t> counts(2 * static_cast<std::size_t>(blocks), 0);
-        forEachBlock(n, blocks,
-                     [&](int b, std::size_t begin, std::size_t end)
-                     {
-                         for (std::size_t i = begin; i < end; ++i)
-                             forEachCandidate(i,
-                                              [&](std::int32_t, scalar d2)
-                                              {
-                                                  ++counts[2 * b];
-                                                  counts[2 * b + 1] += d2 < near2;
-                                              });
-                     });
-        for (int b = 0; b < blocks; ++b)
-        {
-            expected += counts[2 * b];
-            expectedNear += counts[2 * b + 1];
-        }
-    }
-    std::vector<std::vector<std::int32_t>> wide(blocks), close(near ? blocks : 0);
-    wide[0].swap(indices_);
-    if (near) close[0].swap(near->indices_);
     offsets_.resize(n + 1);
     if (near)
     {
         near->radius_ = nearRadius;
         near->offsets_.resize(n + 1);
     }
-    forEachBlock(n, blocks,
-                 [&](int b, std::size_t begin, std::size_t end)
-                 {
-                     // Room for this block's share of the last list: a buffer that has less gets that
-                     // and 1/16 more (growing by doubling would leave garbage twice the list's size).
-                     auto reserveShare = [&](std::vector<std::int32_t>& v, std::size_t total)
-                     {
-                         const std::size_t share = total * (end - begin) / std::max<std::size_t>(n, 1);
-                         if (v.capacity() < share) v.reserve(share + share / 16);
-                     };
-                     auto& w = wide[b];
-                     w.clear();
-                     reserveShare(w, expected);
-                     std::vector<std::int32_t>* c = near ? &close[b] : nullptr;
-                     if (c)
-                     {
-                         c->clear();
-                         reserveShare(*c, expectedNear);
-                     }
-                     for (std::size_t i = begin; i < end; ++i)
-                     {
-                         offsets_[i] = static_cast<std::int64_t>(w.size()); // within the block, for now
-                         if (c) near->offsets_[i] = static_cast<std::int64_t>(c->size());
-                         forEachCandidate(i,
-                                          [&](std::int32_t j, scalar d2)
-                                          {
-                                              w.push_back(j);
-                                              if (c && d2 < near2) c->push_back(j);
-                                          });
-                     }
-                 });
-    // Join the blocks: block b's offsets move up by the sizes of the blocks before it.
-    auto join = [&](std::vector<std::vector<std::int32_t>>& parts, std::vector<std::int64_t>& offsets,
-                    std::vector<std::int32_t>& into)
+    // Count each particle's neighbours into the offsets, and give the arrays room for them.
+    auto count = [&]()
     {
-        std::size_t total = 0;
-        for (const auto& part : parts) total += part.size();
-        into.swap(parts[0]);
-        // Too small for all blocks, or grown by doubling (a first build): room for the total and 1/16.
-        if (total > into.capacity() || into.capacity() > total + total / 8)
+        std::vector<std::int64_t> counts(n + 1, 0), nearCounts(near ? n + 1 : 0, 0);
+        forEachParticle(n,
+                        [&](std::size_t i)
+                        {
+                            std::int64_t c = 0, cNear = 0;
+                            forEachCandidate(i,
+                                             [&](std::int32_t, scalar d2)
+                                             {
+                                                 ++c;
+                                                 cNear += d2 < near2;
+                                             });
+                            counts[i + 1] = c;
+                            if (near) nearCounts[i + 1] = cNear;
+                        });
+        std::partial_sum(counts.begin(), counts.end(), offsets_.begin());
+        resizeWithSlack(indices_, static_cast<std::size_t>(offsets_[n]));
+        if (near)
         {
-            std::vector<std::int32_t> bigger;
-            bigger.reserve(total + total / 16);
-            bigger.insert(bigger.end(), into.begin(), into.end());
-            into.swap(bigger);
+            std::partial_sum(nearCounts.begin(), nearCounts.end(), near->offsets_.begin());
+            resizeWithSlack(near->indices_, static_cast<std::size_t>(near->offsets_[n]));
         }
-        std::size_t base = into.size();
-        for (int b = 1; b < blocks; ++b)
-        {
-            for (std::size_t i = n * static_cast<std::size_t>(b) / static_cast<std::size_t>(blocks);
-                 i < n * static_cast<std::size_t>(b + 1) / static_cast<std::size_t>(blocks); ++i)
-                offsets[i] += static_cast<std::int64_t>(base);
-            into.insert(into.end(), parts[b].begin(), parts[b].end());
-            base += parts[b].size();
-        }
-        offsets[n] = static_cast<std::int64_t>(total);
     };
-    join(wide, offsets_, indices_);
-    if (near) join(close, near->offsets_, near->indices_);
+    if (threadCount() == 1)
+    {
+        // One thread: one pass, appending to the arrays, which keep their room from the last build
+        // (a first build counts first: growing by doubling would leave the list's size twice over
+        // in free pieces of the heap).
+        if (indices_.capacity() == 0) count();
+        indices_.clear();
+        if (near) near->indices_.clear();
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            offsets_[i] = static_cast<std::int64_t>(indices_.size());
+            if (near) near->offsets_[i] = static_cast<std::int64_t>(near->indices_.size());
+            forEachCandidate(i,
+                             [&](std::int32_t j, scalar d2)
+                             {
+                                 indices_.push_back(j);
+                                 if (near && d2 < near2) near->indices_.push_back(j);
+                             });
+        }
+        offsets_[n] = static_cast<std::int64_t>(indices_.size());
+        if (near) near->offsets_[n] = static_cast<std::int64_t>(near->indices_.size());
+        keepSlack(indices_);
+        if (near) keepSlack(near->indices_);
+        return;
+    }
+    // Threads: each takes a block of particles in order and appends their neighbours to a buffer of
+    // its own, kept across builds; the blocks are then copied into place in order, so the lists are
+    // the ones one thread makes.
+    const std::size_t blocks = static_cast<std::size_t>(threadCount());
+    const long blockCount = static_cast<long>(blocks);
+    auto first = [&](std::size_t b) { return n * b / blocks; };
+    blockBuffers_.resize(blocks);
+    if (near) near->blockBuffers_.resize(blocks);
+#pragma omp parallel for schedule(static, 1)
+    for (long block = 0; block < blockCount; ++block)
+    {
+        // The buffers are moved out while they fill: two threads appending to vectors that sit side
+        // by side in blockBuffers_ would share the cache line of their end pointers.
+        const auto b = static_cast<std::size_t>(block);
+        std::vector<std::int32_t> w = std::move(blockBuffers_[b]), c;
+        if (near) c = std::move(near->blockBuffers_[b]);
+        w.clear();
+        c.clear();
+        for (std::size_t i = first(b); i < first(b + 1); ++i)
+        {
+            offsets_[i] = static_cast<std::int64_t>(w.size()); // within the block, for now
+            if (near) near->offsets_[i] = static_cast<std::int64_t>(c.size());
+            forEachCandidate(i,
+                             [&](std::int32_t j, scalar d2)
+                             {
+                                 w.push_back(j);
+                                 if (near && d2 < near2) c.push_back(j);
+                             });
+        }
+        blockBuffers_[b] = std::move(w);
+        if (near) near->blockBuffers_[b] = std::move(c);
+    }
+    auto place = [&](neighbourList& list)
+    {
+        std::vector<std::int64_t> start(blocks + 1, 0);
+        for (std::size_t b = 0; b < blocks; ++b)
+            start[b + 1] = start[b] + static_cast<std::int64_t>(list.blockBuffers_[b].size());
+        resizeWithSlack(list.indices_, static_cast<std::size_t>(start[blocks]));
+#pragma omp parallel for schedule(static, 1)
+        for (long block = 0; block < blockCount; ++block)
+        {
+            const auto b = static_cast<std::size_t>(block);
+            for (std::size_t i = first(b); i < first(b + 1); ++i) list.offsets_[i] += start[b];
+            std::copy(list.blockBuffers_[b].begin(), list.blockBuffers_[b].end(), list.indices_.begin() + start[b]);
+            keepSlack(list.blockBuffers_[b]);
+        }
+        list.offsets_[n] = start[blocks];
+    };
+    place(*this);
+    if (near) place(*near);
 }
 
 } // namespace mps

@@ -66,6 +66,8 @@ private:
     scalar radius_ = 0.0;
     std::vector<std::int64_t> offsets_;
     std::vector<std::int32_t> indices_;
+    //- Threaded builds: each thread's part of indices_, kept across builds
+    std::vector<std::vector<std::int32_t>> blockBuffers_;
 };
 
 } // namespace mps
