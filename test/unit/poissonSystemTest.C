@@ -1,4 +1,5 @@
 // Assembly of the pressure Poisson equation on small known layouts.
+#include "core/parallel.H"
 #include "neighbour/neighbourList.H"
 #include "pressure/poissonSystem.H"
 #include "testLattice.H"
@@ -175,4 +176,44 @@ TEST(poissonSystem, dummiesAndUngroundedIsland)
         for (auto k = b.system.rowOffsets[r] + 1; k < b.system.rowOffsets[r + 1]; ++k)
             EXPECT_LT(b.system.columns[k - 1], b.system.columns[k]) << "row " << r;
     }
+}
+
+// Several islands of water, some touching the surface and some not: the same system, reference
+// particles included, on any thread count (threads join the pairs of their own block, then the
+// pairs across blocks).
+TEST(poissonSystem, islandsGiveTheSameSystemOnEveryThreadCount)
+{
+    const double l0 = 0.01;
+    const kernel::discretisation disc(l0, 2.1, 2.1, 3.1);
+    particles p;
+    for (int island = 0; island < 6; ++island)
+    {
+        const particles block = test::squareLattice(5, 4, l0);
+        for (std::size_t k = 0; k < block.size(); ++k)
+        {
+            vector x = block.position[k];
+            x.x() += island * 0.09; // 4 l0 of gap: no coupling between islands
+            p.append(x, particleType::fluid, static_cast<std::int64_t>(p.size()), 0);
+        }
+    }
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        p.numberDensity[i] = disc.numberDensity.n0 * (1.0 + 0.01 * std::sin(0.7 * static_cast<double>(i)));
+        const bool topRow = (i % 20) >= 15;
+        p.freeSurface[i] = topRow && (i / 20) % 2 == 0; // islands 0, 2, 4 touch the surface
+    }
+    const int threads = threadCount();
+    setThreadCount(1);
+    const auto serial = assembleOn(p, disc, pressure::sourceSettings{}, 1000.0, 1e-3);
+    EXPECT_EQ(serial.system.referencedClusters, 3u);
+    for (int t : {2, 3, 4})
+    {
+        setThreadCount(t);
+        const auto threaded = assembleOn(p, disc, pressure::sourceSettings{}, 1000.0, 1e-3);
+        EXPECT_EQ(threaded.system.referencedClusters, serial.system.referencedClusters) << t << " threads";
+        EXPECT_EQ(threaded.system.dirichlet, serial.system.dirichlet) << t << " threads";
+        EXPECT_EQ(threaded.entries, serial.entries) << t << " threads";
+        EXPECT_EQ(threaded.system.rhs, serial.system.rhs) << t << " threads";
+    }
+    setThreadCount(threads);
 }

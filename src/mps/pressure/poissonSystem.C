@@ -116,23 +116,42 @@ poissonSystem assemble(const particles& p, const neighbourList& list, const kern
     for (std::size_t i = 0; i < n; ++i) dirichlet[i] = carriesPressure(i) && isDirichletCandidate(i);
     disjointSets clusters(n);
     std::vector<std::uint8_t> touchesDirichlet(n, 0);
-    // Serial (union-find): each unknown pair is joined once (j > i), and the distance test of a
-    // Dirichlet neighbour stops at the first one that couples.
-    for (std::size_t i = 0; i < n; ++i)
+    // Union-find: each unknown pair is joined once (j > i), and the distance test of a Dirichlet
+    // neighbour stops at the first one that couples. Threads join the pairs within their block of
+    // particles (a block's trees stay inside it: a root is the smallest index of its tree), and
+    // the few pairs across blocks are joined after; the clusters, and their roots, are the same
+    // for any thread count.
+    const std::size_t blocks = static_cast<std::size_t>(threadCount());
+    const long blockCount = static_cast<long>(blocks);
+    std::vector<std::vector<std::pair<std::int32_t, std::int32_t>>> crossing(blocks);
+#pragma omp parallel for schedule(static, 1)
+    for (long block = 0; block < blockCount; ++block)
     {
-        if (!carriesPressure(i) || dirichlet[i]) continue;
-        for (const std::int32_t j : list.neighbours(i))
+        const auto b = static_cast<std::size_t>(block);
+        const std::size_t end = n * (b + 1) / blocks;
+        std::vector<std::pair<std::int32_t, std::int32_t>> across;
+        for (std::size_t i = n * b / blocks; i < end; ++i)
         {
-            if (dirichlet[j])
+            if (!carriesPressure(i) || dirichlet[i]) continue;
+            for (const std::int32_t j : list.neighbours(i))
             {
-                if (!touchesDirichlet[i] && couples(i, j)) touchesDirichlet[i] = 1;
-            }
-            else if (static_cast<std::size_t>(j) > i && couples(i, j))
-            {
-                clusters.join(static_cast<std::int32_t>(i), j);
+                if (dirichlet[j])
+                {
+                    if (!touchesDirichlet[i] && couples(i, j)) touchesDirichlet[i] = 1;
+                }
+                else if (static_cast<std::size_t>(j) > i && couples(i, j))
+                {
+                    if (static_cast<std::size_t>(j) < end)
+                        clusters.join(static_cast<std::int32_t>(i), j);
+                    else
+                        across.emplace_back(static_cast<std::int32_t>(i), j);
+                }
             }
         }
+        crossing[b] = std::move(across);
     }
+    for (const auto& pairs : crossing)
+        for (const auto& [i, j] : pairs) clusters.join(i, j);
     std::vector<std::uint8_t> clusterGrounded(n, 0);
     std::vector<std::int32_t> reference(n, -1);
     for (std::size_t i = 0; i < n; ++i)
