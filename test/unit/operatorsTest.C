@@ -73,32 +73,6 @@ TEST_F(latticeFixture, divergenceOfLinearFieldIsExact)
     EXPECT_NEAR(div[centre], 0.75, 1e-12);
 }
 
-TEST_F(latticeFixture, momentumConservingGradientHasAntisymmetricPairForces)
-{
-    // A disordered lattice and a rough field: the pair terms of the CMPS form cancel in pairs, so
-    // the forces sum to zero over the particles (the other forms do not).
-    particles q = p;
-    for (std::size_t i = 0; i < q.size(); ++i) q.position[i] += 0.1 * l0 * vector(std::sin(7.0 * i), std::cos(3.0 * i));
-    list.build(q.position, disc.largestRadius());
-    std::vector<scalar> phi(q.size());
-    for (std::size_t i = 0; i < q.size(); ++i) phi[i] = 500.0 + 300.0 * std::sin(11.0 * i);
-    auto totalForce = [&](operators::gradientForm form)
-    {
-        std::vector<vector> grad;
-        operators::gradient(q, list, phi, disc.reGradient, disc.gradient.n0, form, grad);
-        vector sum = vector::Zero();
-        scalar scale = 0.0;
-        for (const vector& g : grad)
-        {
-            sum += g;
-            scale += g.norm();
-        }
-        return sum.norm() / scale;
-    };
-    EXPECT_LT(totalForce(operators::gradientForm::momentumConserving), 1e-13);
-    EXPECT_GT(totalForce(operators::gradientForm::minimumPressure), 1e-3);
-}
-
 TEST_F(latticeFixture, numberDensityRateIsTheTimeDerivativeOfTheNumberDensity)
 {
     // -(1/n0) dn/dt from moving the particles a small step along u, against the operator.

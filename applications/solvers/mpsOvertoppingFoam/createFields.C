@@ -56,11 +56,8 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
     const dictionary schemes = dictionary::read(caseDir_, "system/mpsSchemes");
     disc_ = kernel::discretisation::read(schemes, info_.particleSpacing);
     const dictionary grad = schemes.subDictOrEmpty("gradient");
-    const std::string form =
-        grad.getChoice("type", {"minimumPressure", "plain", "momentumConserving"}, "minimumPressure");
-    gradientForm_ = form == "plain"                ? operators::gradientForm::plain
-                    : form == "momentumConserving" ? operators::gradientForm::momentumConserving
-                                                   : operators::gradientForm::minimumPressure;
+    const std::string form = grad.getChoice("type", {"minimumPressure", "plain"}, "minimumPressure");
+    gradientForm_ = form == "plain" ? operators::gradientForm::plain : operators::gradientForm::minimumPressure;
     grad.checkUnknownKeys();
     const dictionary fs = schemes.subDictOrEmpty("freeSurface");
     const std::string criterion = fs.getChoice("type", {"numberDensity", "auxiliaryCell8"}, "numberDensity");

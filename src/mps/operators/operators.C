@@ -33,33 +33,25 @@ void gradient(const particles& p, const neighbourList& list, const std::vector<s
     result.assign(p.size(), vector::Zero());
     const scalar factor = nDim / n0;
     const scalar re2 = re * re;
-    // phi_hat: phi itself (plain) or the minimum over the particle and its neighbours within re.
-    std::vector<scalar> phiHat(phi);
-    if (form != gradientForm::plain)
-    {
-        forEachParticle(p.size(),
-                        [&](std::size_t i)
-                        {
-                            if (p.type[i] == particleType::dummy) return;
-                            scalar least = phi[i];
-                            for (const std::int32_t j : list.neighbours(i))
-                            {
-                                if (p.type[j] != particleType::dummy
-                                    && (p.position[j] - p.position[i]).squaredNorm() < re2)
-                                {
-                                    least = std::min(least, phi[j]);
-                                }
-                            }
-                            phiHat[i] = least;
-                        });
-    }
-    const bool pairwise = form == gradientForm::momentumConserving;
     forEachParticle(p.size(),
                     [&](std::size_t i)
                     {
                         if (p.type[i] == particleType::dummy)
                         {
                             return;
+                        }
+                        // phi_hat: phi_i itself (plain) or the minimum over i and its neighbours within re
+                        scalar phiHat = phi[i];
+                        if (form == gradientForm::minimumPressure)
+                        {
+                            for (const std::int32_t j : list.neighbours(i))
+                            {
+                                if (p.type[j] != particleType::dummy
+                                    && (p.position[j] - p.position[i]).squaredNorm() < re2)
+                                {
+                                    phiHat = std::min(phiHat, phi[j]);
+                                }
+                            }
                         }
                         vector sum = vector::Zero();
                         for (const std::int32_t j : list.neighbours(i))
@@ -73,10 +65,7 @@ void gradient(const particles& p, const neighbourList& list, const std::vector<s
                             const scalar w = weight(std::sqrt(r2), re);
                             if (w > 0.0)
                             {
-                                // The pairwise form is antisymmetric in i and j: the force of j on i
-                                // is minus that of i on j, so momentum is conserved.
-                                const scalar difference =
-                                    pairwise ? (phi[i] + phi[j]) - (phiHat[i] + phiHat[j]) : phi[j] - phiHat[i];
+                                const scalar difference = phi[j] - phiHat;
                                 sum += difference * w / r2 * rij;
                             }
                         }

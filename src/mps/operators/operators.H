@@ -31,8 +31,7 @@ namespace mps::operators
 enum class gradientForm
 {
     plain,
-    minimumPressure,
-    momentumConserving
+    minimumPressure
 };
 
 //- Number density of every particle with radius re
