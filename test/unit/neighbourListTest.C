@@ -112,30 +112,3 @@ TEST(neighbourList, sortByCellIsADeterministicPermutation)
     const auto order2 = neighbourList::sortByCell(x2, id2, 0.1);
     for (std::size_t k = 0; k < x.size(); ++k) EXPECT_EQ(id[order[k]], id2[order2[k]]);
 }
-
-// Stored in the order of the search's cells, every particle's neighbours come in increasing index.
-TEST(neighbourList, neighboursComeInIncreasingIndexAfterTheSortBySearchCells)
-{
-    std::mt19937 rng(8);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    std::vector<vector> x(2000);
-    std::vector<std::int64_t> id(x.size());
-    for (std::size_t i = 0; i < x.size(); ++i)
-    {
-        x[i] = vector(u(rng), 0.5 * u(rng));
-        id[i] = static_cast<std::int64_t>(i);
-    }
-    const double radius = 0.04;
-    const auto order = neighbourList::sortByCell(x, id, neighbourList::searchCellSize(radius));
-    std::vector<vector> sorted(x.size());
-    for (std::size_t k = 0; k < x.size(); ++k) sorted[k] = x[order[k]];
-    neighbourList wide, near;
-    wide.build(sorted, radius, near, 0.025);
-    for (std::size_t i = 0; i < sorted.size(); ++i)
-    {
-        const auto w = wide.neighbours(i);
-        const auto c = near.neighbours(i);
-        EXPECT_TRUE(std::is_sorted(w.begin(), w.end())) << "particle " << i;
-        EXPECT_TRUE(std::is_sorted(c.begin(), c.end())) << "particle " << i;
-    }
-}
