@@ -13,8 +13,7 @@ void mpsSolver::updateNeighbours(bool reorder)
     if (reorder)
     {
         // Cell order gives memory locality; it depends on positions and ids only (restarts are exact).
-        particles_.permute(
-            neighbourList::sortByCell(particles_.position, particles_.id, neighbourList::searchCellSize(radius)));
+        particles_.permute(neighbourList::sortByCell(particles_.position, particles_.id, radius));
     }
     const scalar nearRadius =
         std::max({disc_.reNumberDensity, disc_.reGradient, collision_ ? collision_->distance() : 0.0}) + skin_;

@@ -117,8 +117,8 @@ void neighbourList::build(const std::vector<vector>& position, scalar radius, ne
 {
     radius_ = radius;
     const std::size_t n = position.size();
-    const cellGrid grid(position, searchCellSize(radius));
-    const std::int64_t reach = 2; // cells of half the radius: neighbours are within two of them
+    constexpr std::int64_t reach = 2;
+    const cellGrid grid(position, radius / reach);
 
     // Counting sort of the particles into cells: cellStart is a CSR over cells.
     const std::int64_t nCells = grid.total();
@@ -141,8 +141,8 @@ void neighbourList::build(const std::vector<vector>& position, scalar radius, ne
 
     const scalar r2 = radius * radius;
     // Visit the cells within `reach` of particle i's; the kernel calls f(j, |r_ij|^2) for each
-    // neighbour. A row of cells along x is one stretch of cellParticles; the rows go up in y (and
-    // z), so particles stored in this cell order come in increasing index.
+    // neighbour. Cells are half the radius wide, so the cells searched cover (2.5 r)^nDim, not
+    // (3 r)^nDim; a row of cells along x is one stretch of cellParticles.
     auto forEachCandidate = [&](std::size_t i, auto&& f)
     {
         const auto c = grid.cellOf(position[i]);

@@ -13,9 +13,7 @@ Description
     kernel.
 
     sortByCell() gives the permutation that orders particles by cell and,
-    within a cell, by id; with the search's cells (searchCellSize) every
-    particle's neighbours then come in increasing index, as rows of a sparse
-    matrix want them. The order depends only on positions and ids, so a
+    within a cell, by id. The order depends only on positions and ids, so a
     restarted run sees the same order, and the same round-off, as an
     uninterrupted one.
 \*---------------------------------------------------------------------------*/
@@ -51,10 +49,6 @@ public:
 
     //- Radius the list was built with [m]
     scalar radius() const { return radius_; }
-
-    //- Side of the cells the search visits for a list of this radius: half of it, so that the
-    //  cells searched cover (2.5 r)^nDim instead of (3 r)^nDim
-    static scalar searchCellSize(scalar radius) { return radius / 2; }
 
     //- Permutation ordering particles by (cell of side cellSize, id)
     static std::vector<std::int32_t> sortByCell(const std::vector<vector>& position,
