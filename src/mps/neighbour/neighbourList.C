@@ -117,8 +117,7 @@ void neighbourList::build(const std::vector<vector>& position, scalar radius, ne
 {
     radius_ = radius;
     const std::size_t n = position.size();
-    constexpr std::int64_t reach = 2;
-    const cellGrid grid(position, radius / reach);
+    const cellGrid grid(position, radius);
 
     // Counting sort of the particles into cells: cellStart is a CSR over cells.
     const std::int64_t nCells = grid.total();
@@ -140,31 +139,23 @@ void neighbourList::build(const std::vector<vector>& position, scalar radius, ne
     }
 
     const scalar r2 = radius * radius;
-    // Visit the cells within `reach` of particle i's; the kernel calls f(j, |r_ij|^2) for each
-    // neighbour. Cells are half the radius wide, so the cells searched cover (2.5 r)^nDim, not
-    // (3 r)^nDim; a row of cells along x is one stretch of cellParticles.
+    // Visit the 3^nDim cells around particle i; the kernel calls f(j, |r_ij|^2) for each neighbour.
     auto forEachCandidate = [&](std::size_t i, auto&& f)
     {
         const auto c = grid.cellOf(position[i]);
-        const std::int64_t xFirst = std::max<std::int64_t>(c[0] - reach, 0);
-        const std::int64_t xLast = std::min<std::int64_t>(c[0] + reach, grid.count[0] - 1);
-        Eigen::Matrix<std::int64_t, nDim, 1> o = Eigen::Matrix<std::int64_t, nDim, 1>::Constant(-reach);
-        o[0] = 0;
+        Eigen::Matrix<std::int64_t, nDim, 1> o = Eigen::Matrix<std::int64_t, nDim, 1>::Constant(-1);
         while (true)
         {
             Eigen::Matrix<std::int64_t, nDim, 1> cc = c + o;
             bool inside = true;
-            for (int d = 1; d < nDim; ++d)
+            for (int d = 0; d < nDim; ++d)
             {
                 inside = inside && cc[d] >= 0 && cc[d] < grid.count[d];
             }
             if (inside)
             {
-                cc[0] = xFirst;
-                const std::int64_t first = cellStart[grid.linear(cc)];
-                cc[0] = xLast;
-                const std::int64_t last = cellStart[grid.linear(cc) + 1];
-                for (std::int64_t p = first; p < last; ++p)
+                const std::int64_t k = grid.linear(cc);
+                for (std::int64_t p = cellStart[k]; p < cellStart[k + 1]; ++p)
                 {
                     const std::int32_t j = cellParticles[p];
                     const scalar d2 = (position[j] - position[i]).squaredNorm();
@@ -174,10 +165,10 @@ void neighbourList::build(const std::vector<vector>& position, scalar radius, ne
                     }
                 }
             }
-            int d = 1;
-            while (d < nDim && ++o[d] > reach)
+            int d = 0;
+            while (d < nDim && ++o[d] > 1)
             {
-                o[d] = -reach;
+                o[d] = -1;
                 ++d;
             }
             if (d == nDim)
