@@ -140,22 +140,30 @@ void neighbourList::build(const std::vector<vector>& position, scalar radius, ne
 
     const scalar r2 = radius * radius;
     // Visit the 3^nDim cells around particle i; the kernel calls f(j, |r_ij|^2) for each neighbour.
+    // The three cells of a row along x are one stretch of cellParticles, visited in one loop (in
+    // the order of visiting them one by one).
     auto forEachCandidate = [&](std::size_t i, auto&& f)
     {
         const auto c = grid.cellOf(position[i]);
+        const std::int64_t xFirst = std::max<std::int64_t>(c[0] - 1, 0);
+        const std::int64_t xLast = std::min<std::int64_t>(c[0] + 1, grid.count[0] - 1);
         Eigen::Matrix<std::int64_t, nDim, 1> o = Eigen::Matrix<std::int64_t, nDim, 1>::Constant(-1);
+        o[0] = 0;
         while (true)
         {
             Eigen::Matrix<std::int64_t, nDim, 1> cc = c + o;
             bool inside = true;
-            for (int d = 0; d < nDim; ++d)
+            for (int d = 1; d < nDim; ++d)
             {
                 inside = inside && cc[d] >= 0 && cc[d] < grid.count[d];
             }
             if (inside)
             {
-                const std::int64_t k = grid.linear(cc);
-                for (std::int64_t p = cellStart[k]; p < cellStart[k + 1]; ++p)
+                cc[0] = xFirst;
+                const std::int64_t first = cellStart[grid.linear(cc)];
+                cc[0] = xLast;
+                const std::int64_t last = cellStart[grid.linear(cc) + 1];
+                for (std::int64_t p = first; p < last; ++p)
                 {
                     const std::int32_t j = cellParticles[p];
                     const scalar d2 = (position[j] - position[i]).squaredNorm();
@@ -165,7 +173,7 @@ void neighbourList::build(const std::vector<vector>& position, scalar radius, ne
                     }
                 }
             }
-            int d = 0;
+            int d = 1;
             while (d < nDim && ++o[d] > 1)
             {
                 o[d] = -1;
