@@ -8,6 +8,7 @@ add_executable(unitTests
   unit/poissonSystemTest.C
   unit/pressureSolverTest.C
   unit/memoryUsageTest.C
+  unit/parallelTest.C
   unit/dictionaryTest.C
   unit/particleFileTest.C
   unit/neighbourListTest.C

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 using namespace mps;
 
@@ -24,16 +25,17 @@ void mpsSolver::corrector()
                         particles_.position[i] += deltaT_ * du;
                     });
     // The acceleration of this step, everything included, for the next step's limit.
+    const std::size_t fastest =
+        indexOfLargest(particles_.size(),
+                       [&](std::size_t i)
+                       {
+                           if (particles_.type[i] != particleType::fluid)
+                               return -std::numeric_limits<scalar>::infinity();
+                           return (particles_.velocity[i] - stepStartVelocity_[i]).squaredNorm();
+                       });
     scalar maxAcceleration2 = 0.0;
-    for (std::size_t i = 0; i < particles_.size(); ++i)
-    {
-        if (particles_.type[i] != particleType::fluid) continue;
-        const scalar a2 = (particles_.velocity[i] - stepStartVelocity_[i]).squaredNorm();
-        if (a2 > maxAcceleration2)
-        {
-            maxAcceleration2 = a2;
-            fastestAccelerated_ = particles_.id[i];
-        }
-    }
+    if (fastest < particles_.size())
+        maxAcceleration2 = (particles_.velocity[fastest] - stepStartVelocity_[fastest]).squaredNorm();
+    if (maxAcceleration2 > 0.0) fastestAccelerated_ = particles_.id[fastest];
     maxAcceleration_ = std::sqrt(maxAcceleration2) / deltaT_;
 }

@@ -7,6 +7,8 @@ Description
 #pragma once
 
 #include <cstddef>
+#include <limits>
+#include <vector>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -41,6 +43,39 @@ inline void setThreadCount([[maybe_unused]] int threads)
 #ifdef _OPENMP
     omp_set_num_threads(threads);
 #endif
+}
+
+//- The index of the largest key(i) over [0, n): the first of equal ones, as a serial loop finds
+//  it; n when every key is -infinity. Threads take blocks in order and the blocks' winners are
+//  compared in block order.
+template <class Key> std::size_t indexOfLargest(std::size_t n, Key&& key)
+{
+    const auto blocks = static_cast<std::size_t>(threadCount());
+    std::vector<double> bestKey(blocks, -std::numeric_limits<double>::infinity());
+    std::vector<std::size_t> bestIndex(blocks, n);
+    const long blockCount = static_cast<long>(blocks);
+#pragma omp parallel for schedule(static, 1)
+    for (long block = 0; block < blockCount; ++block)
+    {
+        const auto b = static_cast<std::size_t>(block);
+        double largest = -std::numeric_limits<double>::infinity();
+        std::size_t where = n;
+        for (std::size_t i = n * b / blocks; i < n * (b + 1) / blocks; ++i)
+        {
+            const double k = key(i);
+            if (k > largest)
+            {
+                largest = k;
+                where = i;
+            }
+        }
+        bestKey[b] = largest;
+        bestIndex[b] = where;
+    }
+    std::size_t winner = 0;
+    for (std::size_t b = 1; b < blocks; ++b)
+        if (bestKey[b] > bestKey[winner]) winner = b;
+    return bestIndex[winner];
 }
 
 } // namespace mps

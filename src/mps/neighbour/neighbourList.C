@@ -123,11 +123,8 @@ void neighbourList::build(const std::vector<vector>& position, scalar radius, ne
     const std::int64_t nCells = grid.total();
     std::vector<std::int64_t> cellOfParticle(n);
     std::vector<std::int64_t> cellStart(nCells + 1, 0);
-    for (std::size_t i = 0; i < n; ++i)
-    {
-        cellOfParticle[i] = grid.linear(grid.cellOf(position[i]));
-        ++cellStart[cellOfParticle[i] + 1];
-    }
+    forEachParticle(n, [&](std::size_t i) { cellOfParticle[i] = grid.linear(grid.cellOf(position[i])); });
+    for (std::size_t i = 0; i < n; ++i) ++cellStart[cellOfParticle[i] + 1];
     std::partial_sum(cellStart.begin(), cellStart.end(), cellStart.begin());
     std::vector<std::int32_t> cellParticles(n);
     {
