@@ -216,78 +216,77 @@ void neighbourList::build(const std::vector<vector>& position, scalar radius, ne
             resizeWithSlack(near->indices_, static_cast<std::size_t>(near->offsets_[n]));
         }
     };
-    if (threadCount() == 1)
+    // Append the neighbours of particles [begin, end) to `wide` and `close` (the near list's), and
+    // set their offsets within those arrays.
+    auto append =
+        [&](std::size_t begin, std::size_t end, std::vector<std::int32_t>& wide, std::vector<std::int32_t>& close)
+    {
+        for (std::size_t i = begin; i < end; ++i)
+        {
+            offsets_[i] = static_cast<std::int64_t>(wide.size());
+            if (near) near->offsets_[i] = static_cast<std::int64_t>(close.size());
+            forEachCandidate(i,
+                             [&](std::int32_t j, scalar d2)
+                             {
+                                 wide.push_back(j);
+                                 if (near && d2 < near2) close.push_back(j);
+                             });
+        }
+    };
+    std::vector<std::int32_t> noNear;
+    std::vector<std::int32_t>& nearIndices = near ? near->indices_ : noNear;
+    const blockRanges ranges = threadBlocks(n);
+    if (ranges.blocks == 1)
     {
         // One thread: one pass, appending to the arrays, which keep their room from the last build
         // (a first build counts first: growing by doubling would leave the list's size twice over
         // in free pieces of the heap).
         if (indices_.capacity() == 0) count();
         indices_.clear();
-        if (near) near->indices_.clear();
-        for (std::size_t i = 0; i < n; ++i)
-        {
-            offsets_[i] = static_cast<std::int64_t>(indices_.size());
-            if (near) near->offsets_[i] = static_cast<std::int64_t>(near->indices_.size());
-            forEachCandidate(i,
-                             [&](std::int32_t j, scalar d2)
-                             {
-                                 indices_.push_back(j);
-                                 if (near && d2 < near2) near->indices_.push_back(j);
-                             });
-        }
+        nearIndices.clear();
+        append(0, n, indices_, nearIndices);
         offsets_[n] = static_cast<std::int64_t>(indices_.size());
-        if (near) near->offsets_[n] = static_cast<std::int64_t>(near->indices_.size());
         keepSlack(indices_);
-        if (near) keepSlack(near->indices_);
+        if (near)
+        {
+            near->offsets_[n] = static_cast<std::int64_t>(near->indices_.size());
+            keepSlack(near->indices_);
+        }
         return;
     }
     // Threads: each takes a block of particles in order and appends their neighbours to a buffer of
     // its own, kept across builds; the blocks are then copied into place in order, so the lists are
     // the ones one thread makes.
-    const std::size_t blocks = static_cast<std::size_t>(threadCount());
-    const long blockCount = static_cast<long>(blocks);
-    auto first = [&](std::size_t b) { return n * b / blocks; };
-    blockBuffers_.resize(blocks);
-    if (near) near->blockBuffers_.resize(blocks);
-#pragma omp parallel for schedule(static, 1)
-    for (long block = 0; block < blockCount; ++block)
-    {
-        // The buffers are moved out while they fill: two threads appending to vectors that sit side
-        // by side in blockBuffers_ would share the cache line of their end pointers.
-        const auto b = static_cast<std::size_t>(block);
-        std::vector<std::int32_t> w = std::move(blockBuffers_[b]), c;
-        if (near) c = std::move(near->blockBuffers_[b]);
-        w.clear();
-        c.clear();
-        for (std::size_t i = first(b); i < first(b + 1); ++i)
-        {
-            offsets_[i] = static_cast<std::int64_t>(w.size()); // within the block, for now
-            if (near) near->offsets_[i] = static_cast<std::int64_t>(c.size());
-            forEachCandidate(i,
-                             [&](std::int32_t j, scalar d2)
-                             {
-                                 w.push_back(j);
-                                 if (near && d2 < near2) c.push_back(j);
-                             });
-        }
-        blockBuffers_[b] = std::move(w);
-        if (near) near->blockBuffers_[b] = std::move(c);
-    }
+    blockBuffers_.resize(ranges.blocks);
+    if (near) near->blockBuffers_.resize(ranges.blocks);
+    forEachBlock(ranges,
+                 [&](std::size_t b, std::size_t begin, std::size_t end)
+                 {
+                     // The buffers are moved out while they fill: two threads appending to vectors
+                     // side by side in blockBuffers_ would share the cache line of their end pointers.
+                     std::vector<std::int32_t> wide = std::move(blockBuffers_[b]), close;
+                     if (near) close = std::move(near->blockBuffers_[b]);
+                     wide.clear();
+                     close.clear();
+                     append(begin, end, wide, close); // offsets within the block, for now
+                     blockBuffers_[b] = std::move(wide);
+                     if (near) near->blockBuffers_[b] = std::move(close);
+                 });
     auto place = [&](neighbourList& list)
     {
-        std::vector<std::int64_t> start(blocks + 1, 0);
-        for (std::size_t b = 0; b < blocks; ++b)
+        std::vector<std::int64_t> start(ranges.blocks + 1, 0);
+        for (std::size_t b = 0; b < ranges.blocks; ++b)
             start[b + 1] = start[b] + static_cast<std::int64_t>(list.blockBuffers_[b].size());
-        resizeWithSlack(list.indices_, static_cast<std::size_t>(start[blocks]));
-#pragma omp parallel for schedule(static, 1)
-        for (long block = 0; block < blockCount; ++block)
-        {
-            const auto b = static_cast<std::size_t>(block);
-            for (std::size_t i = first(b); i < first(b + 1); ++i) list.offsets_[i] += start[b];
-            std::copy(list.blockBuffers_[b].begin(), list.blockBuffers_[b].end(), list.indices_.begin() + start[b]);
-            keepSlack(list.blockBuffers_[b]);
-        }
-        list.offsets_[n] = start[blocks];
+        resizeWithSlack(list.indices_, static_cast<std::size_t>(start[ranges.blocks]));
+        forEachBlock(ranges,
+                     [&](std::size_t b, std::size_t begin, std::size_t end)
+                     {
+                         for (std::size_t i = begin; i < end; ++i) list.offsets_[i] += start[b];
+                         std::copy(list.blockBuffers_[b].begin(), list.blockBuffers_[b].end(),
+                                   list.indices_.begin() + start[b]);
+                         keepSlack(list.blockBuffers_[b]);
+                     });
+        list.offsets_[n] = start[ranges.blocks];
     };
     place(*this);
     if (near) place(*near);

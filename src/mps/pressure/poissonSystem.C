@@ -121,35 +121,32 @@ poissonSystem assemble(const particles& p, const neighbourList& list, const kern
     // particles (a block's trees stay inside it: a root is the smallest index of its tree), and
     // the few pairs across blocks are joined after; the clusters, and their roots, are the same
     // for any thread count.
-    const std::size_t blocks = static_cast<std::size_t>(threadCount());
-    const long blockCount = static_cast<long>(blocks);
-    std::vector<std::vector<std::pair<std::int32_t, std::int32_t>>> crossing(blocks);
-#pragma omp parallel for schedule(static, 1)
-    for (long block = 0; block < blockCount; ++block)
-    {
-        const auto b = static_cast<std::size_t>(block);
-        const std::size_t end = n * (b + 1) / blocks;
-        std::vector<std::pair<std::int32_t, std::int32_t>> across;
-        for (std::size_t i = n * b / blocks; i < end; ++i)
-        {
-            if (!carriesPressure(i) || dirichlet[i]) continue;
-            for (const std::int32_t j : list.neighbours(i))
-            {
-                if (dirichlet[j])
-                {
-                    if (!touchesDirichlet[i] && couples(i, j)) touchesDirichlet[i] = 1;
-                }
-                else if (static_cast<std::size_t>(j) > i && couples(i, j))
-                {
-                    if (static_cast<std::size_t>(j) < end)
-                        clusters.join(static_cast<std::int32_t>(i), j);
-                    else
-                        across.emplace_back(static_cast<std::int32_t>(i), j);
-                }
-            }
-        }
-        crossing[b] = std::move(across);
-    }
+    const blockRanges ranges = threadBlocks(n);
+    std::vector<std::vector<std::pair<std::int32_t, std::int32_t>>> crossing(ranges.blocks);
+    forEachBlock(ranges,
+                 [&](std::size_t b, std::size_t begin, std::size_t end)
+                 {
+                     std::vector<std::pair<std::int32_t, std::int32_t>> across;
+                     for (std::size_t i = begin; i < end; ++i)
+                     {
+                         if (!carriesPressure(i) || dirichlet[i]) continue;
+                         for (const std::int32_t j : list.neighbours(i))
+                         {
+                             if (dirichlet[j])
+                             {
+                                 if (!touchesDirichlet[i] && couples(i, j)) touchesDirichlet[i] = 1;
+                             }
+                             else if (static_cast<std::size_t>(j) > i && couples(i, j))
+                             {
+                                 if (static_cast<std::size_t>(j) < end)
+                                     clusters.join(static_cast<std::int32_t>(i), j);
+                                 else
+                                     across.emplace_back(static_cast<std::int32_t>(i), j);
+                             }
+                         }
+                     }
+                     crossing[b] = std::move(across);
+                 });
     for (const auto& pairs : crossing)
         for (const auto& [i, j] : pairs) clusters.join(i, j);
     std::vector<std::uint8_t> clusterGrounded(n, 0);

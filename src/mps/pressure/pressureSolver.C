@@ -111,22 +111,17 @@ struct entryPool
 };
 
 //- Entry storage in the views the matrix will be built on (they are reference counted: the
-//  matrix keeps them alive after this goes): the leading part of a pooled buffer, or views of their
-//  own without a pool
+//  matrix keeps them alive after this goes): the leading part of a pooled buffer
 struct kokkosEntries : entryStorage
 {
     entriesView columnView;
     valuesView valueView;
     std::shared_ptr<entryPool> pool;
 
+    explicit kokkosEntries(std::shared_ptr<entryPool> from) : pool(std::move(from)) {}
+
     void allocate(std::size_t entries) override
     {
-        if (!pool)
-        {
-            columnView = entriesView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "columnIndices"), entries);
-            valueView = valuesView(Kokkos::view_alloc(Kokkos::WithoutInitializing, "values"), entries);
-            return;
-        }
         const entryPool::buffer& b = pool->take(entries);
         const auto leading = std::make_pair(std::size_t{0}, entries);
         columnView = Kokkos::subview(b.columns, leading);
@@ -313,9 +308,7 @@ pressureSolver::~pressureSolver() = default;
 
 std::shared_ptr<entryStorage> pressureSolver::newEntryStorage() const
 {
-    auto storage = std::make_shared<kokkosEntries>();
-    storage->pool = impl_->entries;
-    return storage;
+    return std::make_shared<kokkosEntries>(impl_->entries);
 }
 
 std::string pressureSolver::description() const { return impl_->solverName + " + " + impl_->preconditionerType; }
@@ -352,7 +345,7 @@ solveResult pressureSolver::solve(const poissonSystem& system, std::vector<scala
     const std::size_t nnz = system.columns.size();
     rowMapView rowPointers(Kokkos::view_alloc(Kokkos::WithoutInitializing, "rowPointers"), m + 1);
     for (std::size_t r = 0; r <= m; ++r) rowPointers(r) = static_cast<size_t>(system.rowOffsets[r]);
-    kokkosEntries entries;
+    kokkosEntries entries(d.entries);
     if (const auto* own = dynamic_cast<const kokkosEntries*>(system.storage.get());
         own && own->columnView.data() == system.columns.data() && own->valueView.data() == system.values.data())
     {
