@@ -18,4 +18,5 @@ solvers:
           "relaxation: type": Gauss-Seidel
           "relaxation: backward mode": true
         "coarse: max size": 500
+        "aggregation: drop tol": 0.04
       reuse: {maxSteps: 20, iterationGrowth: 1.5}

@@ -284,6 +284,11 @@ pressureSolver::pressureSolver(const dictionary& solution) : impl_(std::make_uni
         parameters.sublist("smoother: post params").set("relaxation: type", std::string("Gauss-Seidel"));
         parameters.sublist("smoother: post params").set("relaxation: backward mode", true);
         parameters.set("coarse: max size", 500);
+        // The 3.1 l0 Laplacian couples each particle to about 26 others; aggregating over all of
+        // them coarsens 33 to 1 and CG took 14.5 iterations. Leaving the weak couplings (below 4 %
+        // of the diagonal: beyond about 1.8 l0) out of the aggregation graph gives aggregates of
+        // the nearest 3 x 3 particles, 9 to 1, and 7 iterations (doc/benchmarks.md).
+        parameters.set("aggregation: drop tol", 0.04);
     }
     const dictionary reuse = pc.subDictOrEmpty("reuse");
     impl_->reuseMaxSteps = reuse.getOrDefault<int>("maxSteps", 0);

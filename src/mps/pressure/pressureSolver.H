@@ -23,6 +23,7 @@ Description
                 "smoother: post type": RELAXATION
                 "smoother: post params": {"relaxation: type": Gauss-Seidel, "relaxation: backward mode": true}
                 "coarse: max size": 500
+                "aggregation: drop tol": 0.04   # aggregates of the nearest 3 x 3 particles
               reuse:                # keep the preconditioner while the rows are the same particles
                 maxSteps: 0         # solves one preconditioner serves (0: a new one every solve)
                 iterationGrowth: 1.5  # build a new one after a solve that took this many times
