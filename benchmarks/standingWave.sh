@@ -1,0 +1,78 @@
+#!/usr/bin/env bash
+# The numerical damping of a standing wave: a closed tank one wavelength long (1.2 m, still water
+# 0.2 m, l0 = 0.01 m, kh = 1.047, T = 0.992 s by linear theory) starts at rest with its surface at
+# 0.2 + a cos(k x), a = 0.02 m, and runs 6 s. Copies of tutorials/waveFlume (its schemes and solver,
+# no wave maker, no damping zone), one option changed at a time, as benchmarks/waveDampingVariants.sh
+# does for the flume, but at a fifth of the cost (about 2 minutes a variant on one core). Prints, per
+# variant, the amplitude of the cos(k x) mode in each period (24 gauges, a least-squares fit at the
+# wave period), the kinetic energy at the end and the change of K + P since the start: the tank has
+# no wave maker, so any rise of the energy comes from the numerics (doc/waves.md).
+#     benchmarks/standingWave.sh [WORK_DIR=run/standingWave] [NAME...]
+set -euo pipefail
+project=$(cd "$(dirname "$0")/.." && pwd)
+work=${1:-run/standingWave}; shift || true
+. "$project/etc/bashrc"
+
+variant()  # NAME AMPLITUDE SED_ON_mpsSchemes SED_ON_controlDict
+{
+    local dir="$work/$1"
+    rm -rf "$dir"; mkdir -p "$work"; cp -r "$project/tutorials/waveFlume" "$dir"
+    rm -rf "$dir/constant/waveProperties" "$dir"/[0-9]* "$dir/postProcessing" "$dir"/log.*
+    /usr/bin/python3 - "$dir/system/particleDict" "$2" <<'PY'
+import sys, math
+path, a = sys.argv[1], float(sys.argv[2]); k = 2 * math.pi / 1.2
+surface = ', '.join('[%.4f, %.5f]' % (x, 0.2 + a * math.cos(k * x))
+                    for x in [1.2 - 0.01 * i for i in range(121)])
+open(path, 'w').write(f'''# A closed tank one wavelength long, its surface at 0.2 + {a} cos(2 pi x / 1.2)
+particleSpacing: 0.01
+origin: [0, 0]
+fluid:
+  - {{name: water, type: polygon, points: [[0, 0], [1.2, 0], {surface}]}}
+walls:
+  - {{name: tank, type: polyline, solid: right, points: [[0, 0.4], [0, 0], [1.2, 0], [1.2, 0.4]]}}
+domain: {{min: [-0.1, -0.1], max: [1.3, 0.8]}}
+''')
+PY
+    local gauges; gauges=$(/usr/bin/python3 -c "print(', '.join('%.3f' % (0.025 + 0.05 * i) for i in range(24)))")
+    sed -i "s/^endTime:.*/endTime: 6/; s/^writeInterval:.*/writeInterval: 3/;
+            s/x: \[1.0, 2.42, 3.03, 4.5\].*/x: [$gauges]/" "$dir/system/controlDict"
+    printf '  energy:\n    type: energy\n    writeControl: timeStep\n    writeInterval: 10\n' >> "$dir/system/controlDict"
+    [ -z "$3" ] || sed -i "$3" "$dir/system/mpsSchemes"
+    [ -z "$4" ] || sed -i "$4" "$dir/system/controlDict"
+    (cd "$dir" && ./Allrun > /dev/null) || echo "== $1: the run failed (see $dir/log.*)"
+    /usr/bin/python3 - "$dir" "$1" <<'PY'
+import sys, math, numpy as np
+case, name = sys.argv[1], sys.argv[2]
+k = 2 * math.pi / 1.2; w = math.sqrt(9.81 * k * math.tanh(k * 0.2)); T = 2 * math.pi / w
+x = 0.025 + 0.05 * np.arange(24)
+g = np.loadtxt(case + '/postProcessing/gauges/0/surfaceHeight.dat', comments='#')
+t = g[:, 0]; mode = (g[:, 1:] - 0.2) @ np.cos(k * x) * 2 / len(x)
+amplitudes = []
+for n in range(int(t[-1] / T + 1e-9)):
+    m = (t >= n * T) & (t < (n + 1) * T)
+    A = np.c_[np.cos(w * t[m]), np.sin(w * t[m]), np.ones(m.sum())]
+    amplitudes.append(math.hypot(*np.linalg.lstsq(A, mode[m], rcond=None)[0][:2]))
+e = np.loadtxt(case + '/postProcessing/energy/0/energy.dat', comments='#')
+print('| %s | %s | %.3f | %+.3f |' % (name, ' | '.join('%.4f' % a for a in amplitudes), e[-1, 1], e[-1, 4]))
+PY
+}
+
+echo "| variant | mode amplitude [m], period 1 | 2 | 3 | 4 | 5 | 6 | kinetic energy at 6 s [J/m] | K + P change [J/m] |"
+want() { [ ${#names[@]} -eq 0 ] || [[ " ${names[*]} " == *" $1 "* ]]; }
+names=("$@")
+want tutorial && variant tutorial 0.02 "" ""
+want stillWater && variant stillWater 0 "" ""
+want maxDeltaT5e-4 && variant maxDeltaT5e-4 0.02 "" 's/^maxDeltaT:.*/maxDeltaT: 5e-4/'
+want maxDeltaT2.5e-4 && variant maxDeltaT2.5e-4 0.02 "" 's/^maxDeltaT:.*/maxDeltaT: 2.5e-4/'
+want noCollision && variant noCollision 0.02 's/type: koshizuka/type: none/' ""
+want beta0.93 && variant beta0.93 0.02 's/beta: 0.97/beta: 0.93/' ""
+want relaxation0.05 && variant relaxation0.05 0.02 's/relaxation: 0.2 /relaxation: 0.05 /' ""
+want negativePressureKept && variant negativePressureKept 0.02 's/clipNegativePressure: true/clipNegativePressure: false/' ""
+# Still water: where the kinetic energy and the rise of K + P come from
+want stillWater-beta0.90 && variant stillWater-beta0.90 0 's/beta: 0.97/beta: 0.90/' ""
+want stillWater-noCollision && variant stillWater-noCollision 0 's/type: koshizuka/type: none/' ""
+want stillWater-relaxation0.05 && variant stillWater-relaxation0.05 0 's/relaxation: 0.2 /relaxation: 0.05 /' ""
+want stillWater-negativePressureKept && variant stillWater-negativePressureKept 0 's/clipNegativePressure: true/clipNegativePressure: false/' ""
+want stillWater-maxDeltaT2.5e-4 && variant stillWater-maxDeltaT2.5e-4 0 "" 's/^maxDeltaT:.*/maxDeltaT: 2.5e-4/'
+want stillWater-laplacian2.1 && variant stillWater-laplacian2.1 0 's/laplacian: 3.1/laplacian: 2.1/' ""
+exit 0
