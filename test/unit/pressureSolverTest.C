@@ -7,23 +7,26 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 using namespace mps;
 
 namespace
 {
 
-//- A 30 x 20 block with a free-surface top row; `drift` shifts the source and moves some particles,
-//  `extraSurface` more surface particles, as from one time step to the next.
+//- A 30 x 20 block (or nx x ny) with a free-surface top row; `drift` shifts the source and moves some
+//  particles, `extraSurface` more surface particles, as from one time step to the next.
 pressure::poissonSystem hydrostaticLikeSystem(neighbourList& list, double drift = 0.0, int extraSurface = 0,
-                                              std::shared_ptr<pressure::entryStorage> storage = nullptr)
+                                              std::shared_ptr<pressure::entryStorage> storage = nullptr, int nx = 30,
+                                              int ny = 20)
 {
     const double l0 = 0.01;
     const kernel::discretisation disc(l0, 2.1, 2.1, 3.1);
-    particles p = test::squareLattice(30, 20, l0);
+    particles p = test::squareLattice(nx, ny, l0);
     for (std::size_t i = 0; i < p.size(); ++i)
     {
-        p.freeSurface[i] = i / 30 == 19 || (i / 30 == 18 && static_cast<int>(i % 30) < extraSurface);
+        const int row = static_cast<int>(i) / nx, column = static_cast<int>(i) % nx;
+        p.freeSurface[i] = row == ny - 1 || (row == ny - 2 && column < extraSurface);
         p.numberDensity[i] = disc.numberDensity.n0 * (1.0 + 0.01 * std::sin(0.37 * static_cast<double>(i) + drift));
         p.position[i].y() += 0.05 * l0 * drift * std::sin(0.11 * static_cast<double>(i));
     }
@@ -84,6 +87,40 @@ INSTANTIATE_TEST_SUITE_P(solversAndPreconditioners, pressureSolverChoices,
                                            solverChoice{"GMRES", "RILUK"}, solverChoice{"GMRES", "ILUT"},
                                            solverChoice{"BiCGStab", "RELAXATION"}),
                          [](const auto& info) { return info.param.solver + "_" + info.param.preconditioner; });
+
+// The default MueLu hierarchy aggregates each particle with its nearest neighbours only (the weak
+// couplings of the 3.1 l0 stencil left out of the aggregation graph): CG needs fewer iterations than
+// with aggregates over the whole stencil, which coarsen about 33 to 1 (doc/benchmarks.md).
+TEST(pressureSolver, defaultMueLuAggregatesTheNearestParticlesOnly)
+{
+    const std::string head = "solvers:\n  p:\n    solver: CG\n    tolerance: 1e-8\n    maxIter: 500\n"
+                             "    preconditioner:\n      type: MueLu\n";
+    const std::string wholeStencil = head
+                                     + "      parameters:\n"
+                                       "        \"multigrid algorithm\": sa\n"
+                                       "        \"smoother: pre type\": RELAXATION\n"
+                                       "        \"smoother: pre params\": {\"relaxation: type\": Gauss-Seidel}\n"
+                                       "        \"smoother: post type\": RELAXATION\n"
+                                       "        \"smoother: post params\": {\"relaxation: type\": Gauss-Seidel, "
+                                       "\"relaxation: backward mode\": true}\n"
+                                       "        \"coarse: max size\": 500\n";
+    neighbourList list;
+    const auto system = hydrostaticLikeSystem(list, 0.0, 0, nullptr, 200, 60);
+    int iterations[2];
+    int k = 0;
+    for (const std::string& text : {head, wholeStencil})
+    {
+        pressure::pressureSolver s(dictionary::parse(text, "mpsSolution"));
+        std::vector<double> x(system.size(), 0.0);
+        const auto result = s.solve(system, x);
+        EXPECT_TRUE(result.converged);
+        EXPECT_LT(relativeResidual(system, x), 1e-7);
+        iterations[k++] = result.iterations;
+    }
+    std::cout << "CG iterations: default " << iterations[0] << ", aggregates over the whole stencil " << iterations[1]
+              << "\n";
+    EXPECT_LT(iterations[0], 0.8 * iterations[1]);
+}
 
 TEST(pressureSolver, unknownPreconditionerNamesTheChoices)
 {
