@@ -106,20 +106,19 @@ TEST(pressureSolver, defaultMueLuAggregatesTheNearestParticlesOnly)
                                        "        \"coarse: max size\": 500\n";
     neighbourList list;
     const auto system = hydrostaticLikeSystem(list, 0.0, 0, nullptr, 200, 60);
-    int iterations[2];
-    int k = 0;
-    for (const std::string& text : {head, wholeStencil})
+    const auto iterationsWith = [&](const std::string& text)
     {
         pressure::pressureSolver s(dictionary::parse(text, "mpsSolution"));
         std::vector<double> x(system.size(), 0.0);
         const auto result = s.solve(system, x);
         EXPECT_TRUE(result.converged);
         EXPECT_LT(relativeResidual(system, x), 1e-7);
-        iterations[k++] = result.iterations;
-    }
-    std::cout << "CG iterations: default " << iterations[0] << ", aggregates over the whole stencil " << iterations[1]
+        return result.iterations;
+    };
+    const int byDefault = iterationsWith(head), overWholeStencil = iterationsWith(wholeStencil);
+    std::cout << "CG iterations: default " << byDefault << ", aggregates over the whole stencil " << overWholeStencil
               << "\n";
-    EXPECT_LT(iterations[0], 0.8 * iterations[1]);
+    EXPECT_LT(byDefault, 0.8 * overWholeStencil);
 }
 
 TEST(pressureSolver, unknownPreconditionerNamesTheChoices)
