@@ -1,4 +1,5 @@
-cmake_minimum_required(VERSION 3.20)
+# 3.24: the WHOLE_ARCHIVE link feature (src/mps/CMakeLists.txt)
+cmake_minimum_required(VERSION 3.24)
 project(mpsOvertoppingFoam LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)

@@ -8,13 +8,13 @@ add_executable(mpsOvertoppingFoam
   solvers/mpsOvertoppingFoam/checkParticles.C
   solvers/mpsOvertoppingFoam/writeFields.C
 )
-target_link_libraries(mpsOvertoppingFoam PRIVATE mpsCore mpsPressure)
+target_link_libraries(mpsOvertoppingFoam PRIVATE mpsPressure)
 
 add_executable(mpsParticleGen utilities/mpsParticleGen/mpsParticleGen.C)
-target_link_libraries(mpsParticleGen PRIVATE mpsCore)
+target_link_libraries(mpsParticleGen PRIVATE mps::core)
 
 add_executable(mpsParticlesToCsv utilities/mpsParticlesToCsv/mpsParticlesToCsv.C)
-target_link_libraries(mpsParticlesToCsv PRIVATE mpsCore)
+target_link_libraries(mpsParticlesToCsv PRIVATE mps::core)
 
 # A script: copied to bin/ (it finds the project from there).
 configure_file(utilities/mpsErrorVsTime/mpsErrorVsTime.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/mpsErrorVsTime COPYONLY)

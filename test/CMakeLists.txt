@@ -18,7 +18,7 @@ add_executable(unitTests
   unit/functionObjectsTest.C
   unit/particleGeneratorTest.C
 )
-target_link_libraries(unitTests PRIVATE mpsCore mpsPressure GTest::gtest)
+target_link_libraries(unitTests PRIVATE mpsPressure GTest::gtest)
 target_compile_definitions(unitTests PRIVATE MPS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 set_target_properties(unitTests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 include(GoogleTest)
@@ -27,7 +27,7 @@ gtest_discover_tests(unitTests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 # Regression: the tutorials run as a user runs them (copied, Allrun), then checked.
 foreach(checker damBreakFront hydrostaticPressure compareStates droplet surfaceLayers surfaceDepth waveHeight)
   add_executable(${checker} regression/${checker}.C)
-  target_link_libraries(${checker} PRIVATE mpsCore)
+  target_link_libraries(${checker} PRIVATE mps::core)
   set_target_properties(${checker} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
 

@@ -8,19 +8,25 @@ add_library(mpsCore
   kernel/discretisation.C
   neighbour/neighbourList.C
   operators/operators.C
-  freeSurface/numberDensity/numberDensityCriterion.C
-  freeSurface/auxiliaryCell/auxiliaryCellCriterion.C
-  surfaceTension/surfaceTension.C
+  freeSurface/freeSurfaceCriterion/freeSurfaceCriterion.C
+  freeSurface/numberDensity/numberDensity.C
+  freeSurface/auxiliaryCells/auxiliaryCells.C
+  freeSurface/auxiliaryCell8/auxiliaryCell8.C
+  freeSurface/sprayCriterion/sprayCriterion.C
+  freeSurface/auxiliaryCell24/auxiliaryCell24.C
+  surfaceTension/surfaceTensionModel/surfaceTensionModel.C
+  surfaceTension/nomura/nomura.C
+  surfaceTension/circleFit/circleFit.C
   boundary/collision/collision.C
   boundary/waveMaker/waveTheory.C
   boundary/waveMaker/waveMaker.C
   boundary/dampingZone/dampingZone.C
-  functionObjects/functionObject.C
-  functionObjects/overtopping.C
-  functionObjects/waveGauges.C
-  functionObjects/pressureProbes.C
-  functionObjects/energy.C
-  functionObjects/incompressibility.C
+  functionObjects/functionObject/functionObject.C
+  functionObjects/overtopping/overtopping.C
+  functionObjects/waveGauges/waveGauges.C
+  functionObjects/pressureProbes/pressureProbes.C
+  functionObjects/energy/energy.C
+  functionObjects/incompressibility/incompressibility.C
   pressure/poissonSystem.C
   boundary/particleGenerator/particleGenerator.C
   io/dictionary.C
@@ -37,9 +43,16 @@ if(OpenMP_CXX_FOUND)
   target_link_libraries(mpsCore PUBLIC OpenMP::OpenMP_CXX)
 endif()
 
+# Models register themselves in their family's run-time selection table from static objects
+# that nothing else references (io/runTimeSelectionTable.H): every target links the whole of
+# mpsCore, through mps::core, so that the linker drops none of them.
+add_library(mpsCoreWhole INTERFACE)
+target_link_libraries(mpsCoreWhole INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,mpsCore>")
+add_library(mps::core ALIAS mpsCoreWhole)
+
 # mpsPressure: the one translation unit with Trilinos headers.
 add_library(mpsPressure pressure/pressureSolver.C)
-target_link_libraries(mpsPressure PUBLIC mpsCore
+target_link_libraries(mpsPressure PUBLIC mps::core
   PRIVATE ${Tpetra_LIBRARIES} ${Belos_LIBRARIES} ${Ifpack2_LIBRARIES} ${MueLu_LIBRARIES} MPI::MPI_CXX)
 target_include_directories(mpsPressure SYSTEM PRIVATE
   ${Tpetra_INCLUDE_DIRS} ${Belos_INCLUDE_DIRS} ${Ifpack2_INCLUDE_DIRS} ${MueLu_INCLUDE_DIRS}

@@ -1,6 +1,7 @@
 // The auxiliary-cell criteria on static particle sets (method.md section 3).
-#include "freeSurface/auxiliaryCell/auxiliaryCellCriterion.H"
-#include "freeSurface/numberDensity/numberDensityCriterion.H"
+#include "freeSurface/auxiliaryCell24/auxiliaryCell24.H"
+#include "freeSurface/auxiliaryCell8/auxiliaryCell8.H"
+#include "io/dictionary.H"
 #include "neighbour/neighbourList.H"
 #include "operators/operators.H"
 #include "testLattice.H"
@@ -21,14 +22,16 @@ struct flagged
 
 flagged classify(particles& p)
 {
-    const freeSurface::auxiliaryCellCriterion cells(l0);
+    const dictionary dict = dictionary::parse("beta: 0.97\ncellSize: 1.0\n", "freeSurface");
+    const freeSurface::auxiliaryCell8 layer(dict, l0);
+    const freeSurface::auxiliaryCell24 spray(dict, l0);
     neighbourList list;
-    list.build(p.position, cells.reach(2) * (1 + 1e-9));
+    list.build(p.position, spray.reach() * (1 + 1e-9));
     operators::numberDensity(p, list, 2.1 * l0, p.numberDensity);
-    freeSurface::numberDensityCriterion(0.97).mark(p, kernel::computeLatticeConstants(2.1 * l0, l0).n0);
+    layer.markFreeSurface(p, kernel::computeLatticeConstants(2.1 * l0, l0).n0);
     flagged f;
-    cells.markSurfaceLayer(p, list, f.layer);
-    cells.markSpray(p, list, f.spray);
+    layer.markSurfaceLayer(p, list, f.layer);
+    spray.markSpray(p, list, f.spray);
     return f;
 }
 
@@ -92,7 +95,7 @@ TEST(auxiliaryCell, needsDelta0AndWallsAreNotLayer)
 
 TEST(auxiliaryCell, reachCoversTheBlock)
 {
-    const freeSurface::auxiliaryCellCriterion cells(0.02);
+    const freeSurface::auxiliaryCells cells(0.02);
     EXPECT_NEAR(cells.reach(1), 1.5 * 0.02 * std::sqrt(2.0), 1e-15);
     EXPECT_NEAR(cells.reach(2), 2.5 * 0.02 * std::sqrt(2.0), 1e-15);
 }

@@ -1,11 +1,11 @@
 // Function objects on synthetic particle motions: overtopping volume exact, splash-back counted once,
 // restart history; wave gauge height; pressure probes; incompressibility error and water volume;
 // mechanical energy and where it changes.
-#include "functionObjects/energy.H"
-#include "functionObjects/incompressibility.H"
-#include "functionObjects/overtopping.H"
-#include "functionObjects/pressureProbes.H"
-#include "functionObjects/waveGauges.H"
+#include "functionObjects/energy/energy.H"
+#include "functionObjects/incompressibility/incompressibility.H"
+#include "functionObjects/overtopping/overtopping.H"
+#include "functionObjects/pressureProbes/pressureProbes.H"
+#include "functionObjects/waveGauges/waveGauges.H"
 #include "io/dictionary.H"
 #include "testLattice.H"
 

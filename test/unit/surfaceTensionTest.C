@@ -1,9 +1,9 @@
 // Curvature and normal on static particle sets (method.md section 4; doc/validation.md).
-#include "freeSurface/auxiliaryCell/auxiliaryCellCriterion.H"
-#include "freeSurface/numberDensity/numberDensityCriterion.H"
+#include "freeSurface/auxiliaryCell8/auxiliaryCell8.H"
+#include "io/dictionary.H"
 #include "neighbour/neighbourList.H"
 #include "operators/operators.H"
-#include "surfaceTension/surfaceTension.H"
+#include "surfaceTension/nomura/nomura.H"
 #include "testLattice.H"
 
 #include <gtest/gtest.h>
@@ -28,15 +28,22 @@ std::vector<std::uint8_t> carriers;
 //- Curvature with the given model on the surface layer the solver would use: delta0
 //  (n < 0.97 n0, re = 2.1 l0), then delta1 (auxiliary cells of side l0)
 //  (allParticles: every particle instead)
-void curvatureOf(particles& p, surfaceTension::curvatureModel model, bool allParticles = false)
+void curvatureOf(particles& p, const std::string& model, bool allParticles = false)
 {
-    const surfaceTension st(model, 0.07, l0, 3.1 * l0, 1.0 * l0, fitRadius * l0, smoothingRadius * l0);
+    const std::string fit = model == "circleFit" ? ", fitRadius: " + std::to_string(fitRadius)
+                                                       + ", smoothingRadius: " + std::to_string(smoothingRadius)
+                                                 : "";
+    const dictionary schemes = dictionary::parse(
+        "surfaceTension: {model: " + model + ", radius: 3.1, layerThickness: 1.0" + fit + "}\n", "system/mpsSchemes");
+    const auto model_ = surfaceTensionModel::New(schemes, {0.07, l0, true});
+    const surfaceTensionModel& st = *model_;
     neighbourList list;
     list.build(p.position, st.reach() * (1 + 1e-9));
     operators::numberDensity(p, list, 2.1 * l0, p.numberDensity);
-    freeSurface::numberDensityCriterion(0.97).mark(p, kernel::computeLatticeConstants(2.1 * l0, l0).n0);
+    const freeSurface::auxiliaryCell8 criterion(dictionary::parse("beta: 0.97\n", "freeSurface"), l0);
+    criterion.markFreeSurface(p, kernel::computeLatticeConstants(2.1 * l0, l0).n0);
     p.enableSurfaceFields(true, true, false);
-    freeSurface::auxiliaryCellCriterion(l0).markSurfaceLayer(p, list, p.surfaceLayer);
+    criterion.markSurfaceLayer(p, list, p.surfaceLayer);
     if (allParticles) std::fill(p.surfaceLayer.begin(), p.surfaceLayer.end(), 1);
     st.computeCurvature(p, list, p.surfaceLayer, carriers);
 }
@@ -101,19 +108,19 @@ discStatistics outerStatistics(const particles& p, double R)
 
 TEST(surfaceTension, flatLatticeCountIs17)
 {
-    EXPECT_EQ(surfaceTension::flatSurfaceCount(3.1 * l0, l0), 17);
-    EXPECT_EQ(surfaceTension::flatSurfaceCount(3.1, 1.0), 17);
+    EXPECT_EQ(surfaceTensionModels::nomura::flatSurfaceCount(3.1 * l0, l0), 17);
+    EXPECT_EQ(surfaceTensionModels::nomura::flatSurfaceCount(3.1, 1.0), 17);
 }
 
 // A flat square-lattice surface: kappa = 0 for both models (nomura exactly, with the tie rule,
 // for the top four rows), and the normal points straight into the liquid.
 TEST(surfaceTension, flatSurfaceHasZeroCurvature)
 {
-    for (const auto model : {surfaceTension::curvatureModel::nomura, surfaceTension::curvatureModel::circleFit})
+    for (const auto model : {"nomura", "circleFit"})
     {
         particles p = test::squareLattice(40, 14, l0);
         // nomura on every particle (rows below the top are checked too); circleFit on the layer.
-        curvatureOf(p, model, model == surfaceTension::curvatureModel::nomura);
+        curvatureOf(p, model, model == std::string("nomura"));
         for (std::size_t i = 0; i < p.size(); ++i)
         {
             const int ix = static_cast<int>(i % 40), iy = static_cast<int>(i / 40);
@@ -123,7 +130,7 @@ TEST(surfaceTension, flatSurfaceHasZeroCurvature)
                 EXPECT_LT(std::abs(p.curvature[i]), 1e-9) << "top row, x " << ix;
                 EXPECT_NEAR(p.normal[i].y(), -1.0, 1e-12);
             }
-            if (model == surfaceTension::curvatureModel::nomura && iy >= 10)
+            if (model == std::string("nomura") && iy >= 10)
             {
                 EXPECT_NEAR(p.curvature[i], 0.0, 1e-9) << "row " << 13 - iy << " below the top";
             }
@@ -142,12 +149,12 @@ TEST(surfaceTension, discCurvature)
         for (const double radiusInL0 : {5.0, 10.0, 20.0})
         {
             const double R = radiusInL0 * l0;
-            for (const auto model : {surfaceTension::curvatureModel::nomura, surfaceTension::curvatureModel::circleFit})
+            for (const auto model : {"nomura", "circleFit"})
             {
                 particles p = rings ? concentricRingDisc(R) : squareLatticeDisc(R);
                 curvatureOf(p, model);
                 const auto s = outerStatistics(p, R);
-                const bool fit = model == surfaceTension::curvatureModel::circleFit;
+                const bool fit = model == std::string("circleFit");
                 std::printf("%-15s %5.0f  %-10s %9d  %12.3f  %7.3f  %8.1f\n", rings ? "rings" : "square lattice",
                             radiusInL0, fit ? "circleFit" : "nomura", s.particles, s.meanKappaR, s.scatter,
                             s.normalError * 180.0 / std::numbers::pi);

@@ -1,6 +1,5 @@
 #include "mpsSolver.H"
 
-#include "functionObjects/incompressibility.H"
 #include "io/dictionary.H"
 
 #include <algorithm>
@@ -60,18 +59,11 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
     gradientForm_ = form == "plain" ? operators::gradientForm::plain : operators::gradientForm::minimumPressure;
     grad.checkUnknownKeys();
     const dictionary fs = schemes.subDictOrEmpty("freeSurface");
-    const std::string criterion = fs.getChoice("type", {"numberDensity", "auxiliaryCell8"}, "numberDensity");
-    freeSurface_ = std::make_unique<freeSurface::numberDensityCriterion>(fs);
-    const scalar cellSize = fs.getOrDefault<double>("cellSize", 1.0);
-    if (!(cellSize >= 0.5 && cellSize <= 2.0))
-        fs.fail("cellSize", "keyword 'cellSize': expected d_sc in [0.5, 2] [l0]");
-    surfaceLayerOutput_ = criterion == "auxiliaryCell8";
-    sprayOutput_ = fs.getChoice("spray", {"none", "auxiliaryCell24"}, "none") == "auxiliaryCell24";
-    if (surfaceLayerOutput_ || sprayOutput_)
-        auxiliaryCells_ = std::make_unique<freeSurface::auxiliaryCellCriterion>(cellSize * disc_.l0);
+    freeSurface_ = freeSurface::freeSurfaceCriterion::New(fs, disc_.l0);
+    spray_ = freeSurface::sprayCriterion::New(fs, disc_.l0);
     fs.checkUnknownKeys();
-    surfaceTension_ = surfaceTension::New(schemes, props_.sigma, disc_.l0, surfaceLayerOutput_);
-    particles_.enableSurfaceFields(surfaceLayerOutput_, surfaceTension_ != nullptr, sprayOutput_);
+    surfaceTension_ = surfaceTensionModel::New(schemes, {props_.sigma, disc_.l0, freeSurface_->hasOwnLayer()});
+    particles_.enableSurfaceFields(freeSurface_->hasOwnLayer(), surfaceTension_ != nullptr, spray_ != nullptr);
     collision_ = collision::New(schemes, disc_.l0);
     source_ = pressure::sourceSettings::read(schemes);
     const dictionary domain = schemes.subDictOrEmpty("domain");
@@ -107,9 +99,9 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
     if (std::none_of(functionObjects_.begin(), functionObjects_.end(),
                      [](const auto& f) { return f->name() == "incompressibility"; }))
     {
-        functionObjects_.push_back(std::make_unique<functionObjects::incompressibility>(
-            "incompressibility", dictionary::parse("type: incompressibility\n", "incompressibility (default)"),
-            context));
+        const dictionary entry = dictionary::parse("type: incompressibility\n", "incompressibility (default)");
+        functionObjects_.push_back(functionObject::table::New("incompressibility", entry, "type", "incompressibility",
+                                                              entry, context));
     }
     if (!functionObjects_.empty() && std::filesystem::exists(caseDir_ / start->name / "uniform/functionObjects"))
     {
@@ -128,10 +120,8 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
               << "\nn0 = " << disc_.numberDensity.n0 << " (numberDensity), " << disc_.gradient.n0 << " (gradient), "
               << disc_.laplacian.n0 << " (laplacian); lambda = " << disc_.laplacian.lambda / (disc_.l0 * disc_.l0)
               << " l0^2\n"
-              << "Free surface: p = 0 where n* < " << freeSurface_->beta() << " n0"
-              << (surfaceLayerOutput_ ? "; surface layer by auxiliaryCell8, d_sc = " : "")
-              << (surfaceLayerOutput_ ? std::to_string(auxiliaryCells_->cellSize() / disc_.l0) + " l0" : std::string())
-              << (sprayOutput_ ? "; spray by auxiliaryCell24" : "") << "\n"
+              << "Free surface: " << freeSurface_->description()
+              << (spray_ ? "; spray by " + spray_->description() : std::string()) << "\n"
               << "Wave maker: " << (waveMaker_ ? waveMaker_->description() : std::string("none")) << "\nDamping zone: "
               << (dampingZone_
                       ? "x from " + std::to_string(dampingZone_->start()) + " to " + std::to_string(dampingZone_->end())

@@ -9,13 +9,15 @@ Description
     particles.pvd for ParaView.
 
 Usage
-    mpsOvertoppingFoam [-case DIR] [-help]
+    mpsOvertoppingFoam [-case DIR] [-listModels] [-help]
 \*---------------------------------------------------------------------------*/
 #include "mpsSolver.H"
 
 #include "core/memoryUsage.H"
 #include "io/dictionary.H"
+#include "io/runTimeSelectionTable.H"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
@@ -31,9 +33,22 @@ void usage(std::ostream& os)
     os << "Usage: mpsOvertoppingFoam [OPTIONS]\n"
           "options:\n"
           "  -case <dir>   case directory (default: the current directory)\n"
+          "  -listModels   print the models of every family that a case can choose by name, and exit\n"
           "  -help         print this usage and exit\n\n"
           "Reads system/{controlDict,mpsSchemes,mpsSolution}, constant/{transportProperties,g}\n"
           "and the particles of the start time (0/particles.vtp from mpsParticleGen).\n";
+}
+
+void listModels(std::ostream& os)
+{
+    std::vector<modelFamily> families = modelFamilies();
+    std::sort(families.begin(), families.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+    for (const modelFamily& family : families)
+    {
+        os << family.name << ":";
+        for (const std::string& name : family.names()) os << " " << name;
+        os << "\n";
+    }
 }
 
 double elapsed(std::chrono::steady_clock::time_point start)
@@ -200,6 +215,11 @@ int main(int argc, char* argv[])
         if (arg == "-help" || arg == "--help")
         {
             usage(std::cout);
+            return 0;
+        }
+        else if (arg == "-listModels")
+        {
+            listModels(std::cout);
             return 0;
         }
         else if (arg == "-case" && a + 1 < argc)

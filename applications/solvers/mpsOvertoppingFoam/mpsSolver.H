@@ -23,15 +23,15 @@ Description
 #include "core/memoryUsage.H"
 #include "core/phaseTimers.H"
 #include "core/physicalProperties.H"
-#include "freeSurface/auxiliaryCell/auxiliaryCellCriterion.H"
-#include "freeSurface/numberDensity/numberDensityCriterion.H"
-#include "functionObjects/functionObject.H"
+#include "freeSurface/freeSurfaceCriterion/freeSurfaceCriterion.H"
+#include "freeSurface/sprayCriterion/sprayCriterion.H"
+#include "functionObjects/functionObject/functionObject.H"
 #include "io/timeDirectories.H"
 #include "kernel/discretisation.H"
 #include "neighbour/neighbourList.H"
 #include "operators/operators.H"
 #include "pressure/pressureSolver.H"
-#include "surfaceTension/surfaceTension.H"
+#include "surfaceTension/surfaceTensionModel/surfaceTensionModel.H"
 #include "time/timeControl.H"
 
 #include <deque>
@@ -100,12 +100,10 @@ private:
     mps::physicalProperties props_;
     mps::kernel::discretisation disc_;
     mps::operators::gradientForm gradientForm_ = mps::operators::gradientForm::minimumPressure;
-    std::unique_ptr<mps::freeSurface::numberDensityCriterion> freeSurface_;
-    //- auxiliaryCell8 (surface layer) and auxiliaryCell24 (spray); null when not used
-    std::unique_ptr<mps::freeSurface::auxiliaryCellCriterion> auxiliaryCells_;
-    bool surfaceLayerOutput_ = false;
-    bool sprayOutput_ = false;
-    std::unique_ptr<mps::surfaceTension> surfaceTension_;
+    std::unique_ptr<mps::freeSurface::freeSurfaceCriterion> freeSurface_;
+    //- Null when spray is not classified
+    std::unique_ptr<mps::freeSurface::sprayCriterion> spray_;
+    std::unique_ptr<mps::surfaceTensionModel> surfaceTension_;
     //- The particles the surface-tension force acts on
     std::vector<std::uint8_t> tensionCarriers_;
     std::unique_ptr<mps::collision> collision_;

@@ -14,7 +14,7 @@ void mpsSolver::pressureCorrector()
     }
     {
         phaseTimers::scope timer(timers_, phaseTimers::freeSurface);
-        freeSurface_->mark(particles_, disc_.numberDensity.n0);
+        freeSurface_->markFreeSurface(particles_, disc_.numberDensity.n0);
     }
 
     pressure::poissonSystem system;

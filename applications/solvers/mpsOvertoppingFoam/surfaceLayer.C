@@ -9,8 +9,7 @@ scalar mpsSolver::listRadius() const
     scalar radius = disc_.largestRadius();
     if (surfaceTension_)
     {
-        radius = std::max(radius, surfaceTension_->reach());
-        if (auxiliaryCells_) radius = std::max(radius, auxiliaryCells_->reach(1));
+        radius = std::max({radius, surfaceTension_->reach(), freeSurface_->layerReach()});
     }
     return radius;
 }
@@ -22,14 +21,8 @@ void mpsSolver::surfaceTensionForce()
     // The layer at the positions of the start of the step: delta0 from n, then delta1 when the
     // auxiliaryCell8 criterion selects it.
     operators::numberDensity(particles_, nearList(), disc_.reNumberDensity, particles_.numberDensity);
-    freeSurface_->mark(particles_, disc_.numberDensity.n0);
-    if (surfaceLayerOutput_)
-        auxiliaryCells_->markSurfaceLayer(particles_, list_, particles_.surfaceLayer);
-    else
-    {
-        for (std::size_t i = 0; i < particles_.size(); ++i)
-            particles_.surfaceLayer[i] = particles_.type[i] == particleType::fluid && particles_.freeSurface[i];
-    }
+    freeSurface_->markFreeSurface(particles_, disc_.numberDensity.n0);
+    freeSurface_->markSurfaceLayer(particles_, list_, particles_.surfaceLayer);
     surfaceTension_->computeCurvature(particles_, list_, particles_.surfaceLayer, tensionCarriers_);
     surfaceTension_->computeAcceleration(particles_, tensionCarriers_, props_.rho);
 }
@@ -41,12 +34,12 @@ void mpsSolver::markOutputLayers()
     // surfaceLayer, curvature and normal are those of the start of the step that acted. The
     // 24-cell block reaches further than the step's list, so it gets a list of its own.
     // Fields left out of writeFields are not classified.
-    const bool layer = surfaceLayerOutput_ && !surfaceTension_ && writes("surfaceLayer");
-    const bool spray = sprayOutput_ && writes("spray");
-    if (!auxiliaryCells_ || (!layer && !spray)) return;
+    const bool layer = freeSurface_->hasOwnLayer() && !surfaceTension_ && writes("surfaceLayer");
+    const bool spray = spray_ && writes("spray");
+    if (!layer && !spray) return;
     phaseTimers::scope timer(timers_, phaseTimers::surfaceClassification);
     neighbourList cellList;
-    cellList.build(particles_.position, auxiliaryCells_->reach(spray ? 2 : 1) * (1.0 + 1e-9));
-    if (layer) auxiliaryCells_->markSurfaceLayer(particles_, cellList, particles_.surfaceLayer);
-    if (spray) auxiliaryCells_->markSpray(particles_, cellList, particles_.spray);
+    cellList.build(particles_.position, (spray ? spray_->reach() : freeSurface_->layerReach()) * (1.0 + 1e-9));
+    if (layer) freeSurface_->markSurfaceLayer(particles_, cellList, particles_.surfaceLayer);
+    if (spray) spray_->markSpray(particles_, cellList, particles_.spray);
 }

@@ -57,9 +57,9 @@ void mpsSolver::checkWriteFields(const timeControl& control) const
     for (const std::string& field : *control.writeFields)
     {
         std::string needs;
-        if (field == "surfaceLayer" && !surfaceLayerOutput_ && !surfaceTension_)
+        if (field == "surfaceLayer" && !freeSurface_->hasOwnLayer() && !surfaceTension_)
             needs = "freeSurface.type auxiliaryCell8 or a surface-tension model in system/mpsSchemes";
-        else if (field == "spray" && !sprayOutput_)
+        else if (field == "spray" && !spray_)
             needs = "freeSurface.spray auxiliaryCell24 in system/mpsSchemes";
         else if ((field == "curvature" || field == "normal" || field == "surfaceTension") && !surfaceTension_)
             needs = "a surface-tension model in system/mpsSchemes and sigma in constant/transportProperties";

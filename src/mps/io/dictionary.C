@@ -117,9 +117,47 @@ std::string nearest(const std::string& word, const std::vector<std::string>& val
 
 dictionary::dictionary(std::shared_ptr<const sourceFile> file, YAML::Node node, std::string path)
     : file_(std::move(file)), node_(std::move(node)), path_(std::move(path)),
-      known_(std::make_shared<std::set<std::string>>())
+      known_(std::make_shared<std::set<std::string>>()),
+      defaults_(std::make_shared<std::vector<std::pair<std::string, std::string>>>())
 {
 }
+
+void dictionary::recordDefault(const std::string& key, const std::string& value) const
+{
+    for (const auto& entry : *defaults_)
+        if (entry.first == key) return;
+    defaults_->emplace_back(key, value);
+}
+
+std::string dictionary::defaultsTaken() const
+{
+    std::string list;
+    for (const auto& [key, value] : *defaults_) list += (list.empty() ? "" : ", ") + key + " " + value;
+    return list;
+}
+
+template <class T> std::string dictionary::text(const T& value)
+{
+    std::ostringstream os;
+    if constexpr (std::is_same_v<T, vector>)
+    {
+        os << "(" << value[0];
+        for (int d = 1; d < nDim; ++d) os << " " << value[d];
+        os << ")";
+    }
+    else if constexpr (std::is_same_v<T, bool>)
+        os << (value ? "true" : "false");
+    else
+        os << value;
+    return os.str();
+}
+
+template std::string dictionary::text<double>(const double&);
+template std::string dictionary::text<int>(const int&);
+template std::string dictionary::text<long>(const long&);
+template std::string dictionary::text<bool>(const bool&);
+template std::string dictionary::text<std::string>(const std::string&);
+template std::string dictionary::text<vector>(const vector&);
 
 dictionary dictionary::parse(const std::string& text, const std::string& displayName)
 {
@@ -376,6 +414,11 @@ std::vector<dictionary> dictionary::getList(const std::string& key) const
             dictionary(file_, n[k], (path_.empty() ? key : path_ + "." + key) + "[" + std::to_string(k) + "]"));
     }
     return result;
+}
+
+void dictionary::allowAll() const
+{
+    for (auto it = node_.begin(); it != node_.end(); ++it) allow(it->first.Scalar());
 }
 
 void dictionary::checkUnknownKeys() const

@@ -51,11 +51,21 @@ public:
     //- A required key
     template <class T> T get(const std::string& key) const;
 
-    //- An optional key
+    //- An optional key; a default taken is recorded (defaultsTaken)
     template <class T> T getOrDefault(const std::string& key, const T& defaultValue) const
     {
-        return found(key) ? get<T>(key) : (allow(key), defaultValue);
+        if (found(key)) return get<T>(key);
+        allow(key);
+        recordDefault(key, text(defaultValue));
+        return defaultValue;
     }
+
+    //- The defaults taken so far for absent keys, "key value, key value" (for the log)
+    std::string defaultsTaken() const;
+
+    //- A value as the log and the messages write it (a number in the stream's default format,
+    //  a vector as "(x y)")
+    template <class T> static std::string text(const T& value);
 
     //- A key whose value is one of a fixed set of words
     std::string getChoice(const std::string& key, const std::vector<std::string>& valid,
@@ -77,6 +87,9 @@ public:
     //- Throw for the first key in this dictionary that was never asked for
     void checkUnknownKeys() const;
 
+    //- Take every key of the file as known, unread (the entries of a model switched off)
+    void allowAll() const;
+
     //- "file:line:column" of this dictionary or of one of its keys
     std::string where() const;
     std::string where(const std::string& key) const;
@@ -97,6 +110,7 @@ private:
     dictionary(std::shared_ptr<const sourceFile> file, YAML::Node node, std::string path);
 
     void allow(const std::string& key) const { known_->insert(key); }
+    void recordDefault(const std::string& key, const std::string& value) const;
     YAML::Node valueNode(const std::string& key) const;
     std::string describe(const std::string& key) const;
 
@@ -105,6 +119,8 @@ private:
     //- Dotted path of this dictionary inside its file ("" at the top)
     std::string path_;
     std::shared_ptr<std::set<std::string>> known_;
+    //- Defaults taken, in the order they were asked for
+    std::shared_ptr<std::vector<std::pair<std::string, std::string>>> defaults_;
 };
 
 //- Edit distance, for "did you mean" suggestions

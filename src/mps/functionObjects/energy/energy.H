@@ -35,7 +35,7 @@ Description
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "functionObjects/functionObject.H"
+#include "functionObjects/functionObject/functionObject.H"
 
 #include <unordered_map>
 

@@ -1,4 +1,4 @@
-#include "functionObjects/waveGauges.H"
+#include "functionObjects/waveGauges/waveGauges.H"
 
 #include "io/dictionary.H"
 
@@ -9,6 +9,11 @@
 
 namespace mps::functionObjects
 {
+
+namespace
+{
+const functionObject::table::add<waveGauges> registration("waveGauges");
+}
 
 waveGauges::waveGauges(const std::string& name, const dictionary& d, const functionObjectContext& context)
     : functionObject(name, d), x_(d.get<std::vector<double>>("x")), l0_(context.l0)

@@ -1,4 +1,4 @@
-#include "functionObjects/overtopping.H"
+#include "functionObjects/overtopping/overtopping.H"
 
 #include "io/dictionary.H"
 
@@ -7,6 +7,11 @@
 
 namespace mps::functionObjects
 {
+
+namespace
+{
+const functionObject::table::add<overtopping> registration("overtopping");
+}
 
 overtopping::overtopping(const std::string& name, const dictionary& d, const functionObjectContext& context)
     : functionObject(name, d), crest_(d.get<vector>("crest")),

@@ -21,7 +21,7 @@ Description
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "functionObjects/functionObject.H"
+#include "functionObjects/functionObject/functionObject.H"
 
 #include <cstdint>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "functionObjects/incompressibility.H"
+#include "functionObjects/incompressibility/incompressibility.H"
 
 #include "io/dictionary.H"
 
@@ -8,6 +8,11 @@
 
 namespace mps::functionObjects
 {
+
+namespace
+{
+const functionObject::table::add<incompressibility> registration("incompressibility");
+}
 
 incompressibility::incompressibility(const std::string& name, const dictionary& d,
                                      const functionObjectContext& context)

@@ -29,7 +29,7 @@ Description
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "functionObjects/functionObject.H"
+#include "functionObjects/functionObject/functionObject.H"
 
 namespace mps::functionObjects
 {

@@ -1,11 +1,12 @@
 /*---------------------------------------------------------------------------*\
 Class
-    mps::freeSurface::numberDensityCriterion
+    mps::freeSurface::numberDensity
 
 Description
     The standard free-surface criterion delta0 (Koshizuka & Oka 1996; paper
     eq. 6): a fluid or wall particle is a surface particle when
-    n*_i < beta n0. Surface particles get the Dirichlet value p = 0.
+    n*_i < beta n0. Surface tension, when on, acts on every fluid particle of
+    delta0.
 
     Usage (system/mpsSchemes)
         freeSurface:
@@ -14,30 +15,20 @@ Description
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "core/particles.H"
-
-namespace mps
-{
-class dictionary;
-}
+#include "freeSurface/freeSurfaceCriterion/freeSurfaceCriterion.H"
 
 namespace mps::freeSurface
 {
 
-class numberDensityCriterion
+class numberDensity : public freeSurfaceCriterion
 {
 public:
-    explicit numberDensityCriterion(scalar beta) : beta_(beta) {}
-    explicit numberDensityCriterion(const dictionary& dict);
+    numberDensity(const dictionary& dict, scalar l0);
 
-    //- Set p.freeSurface from p.numberDensity (n*) and the reference n0
-    void mark(particles& p, scalar n0) const;
-
-    scalar beta() const { return beta_; }
-
-private:
-    //- Threshold on n* / n0 [-]
-    scalar beta_;
+    void markSurfaceLayer(const particles& p, const neighbourList& list,
+                          std::vector<std::uint8_t>& layer) const override;
+    scalar layerReach() const override { return 0.0; }
+    bool hasOwnLayer() const override { return false; }
 };
 
 } // namespace mps::freeSurface

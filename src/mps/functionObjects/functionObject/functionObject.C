@@ -1,10 +1,5 @@
-#include "functionObjects/functionObject.H"
+#include "functionObjects/functionObject/functionObject.H"
 
-#include "functionObjects/energy.H"
-#include "functionObjects/incompressibility.H"
-#include "functionObjects/overtopping.H"
-#include "functionObjects/pressureProbes.H"
-#include "functionObjects/waveGauges.H"
 #include "io/dictionary.H"
 
 #include <cmath>
@@ -39,17 +34,7 @@ std::vector<std::unique_ptr<functionObject>> functionObject::New(const dictionar
     for (const std::string& name : functions.keys())
     {
         const dictionary d = functions.subDict(name);
-        const std::string type = d.getChoice("type", {"overtopping", "waveGauges", "pressureProbes", "incompressibility", "energy"});
-        if (type == "overtopping")
-            list.push_back(std::make_unique<functionObjects::overtopping>(name, d, context));
-        else if (type == "waveGauges")
-            list.push_back(std::make_unique<functionObjects::waveGauges>(name, d, context));
-        else if (type == "energy")
-            list.push_back(std::make_unique<functionObjects::energy>(name, d, context));
-        else if (type == "incompressibility")
-            list.push_back(std::make_unique<functionObjects::incompressibility>(name, d, context));
-        else
-            list.push_back(std::make_unique<functionObjects::pressureProbes>(name, d, context));
+        list.push_back(table::New(d.get<std::string>("type"), d, "type", name, d, context));
         d.checkUnknownKeys();
     }
     return list;

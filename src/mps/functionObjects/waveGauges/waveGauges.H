@@ -27,7 +27,7 @@ Description
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "functionObjects/functionObject.H"
+#include "functionObjects/functionObject/functionObject.H"
 
 #include <vector>
 

@@ -10,7 +10,7 @@ Description
 
         functions:
           overtopping:                 # the name: postProcessing/overtopping/...
-            type: overtopping          # overtopping | waveGauges | pressureProbes | incompressibility | energy
+            type: overtopping          # a registered type (mpsOvertoppingFoam -listModels)
             writeControl: timeStep     # timeStep (default) | runTime | adjustableRunTime
             writeInterval: 1           # steps, or seconds for runTime
             ...                        # the entries of the type
@@ -23,6 +23,7 @@ Description
 #pragma once
 
 #include "core/particles.H"
+#include "io/runTimeSelectionTable.H"
 
 #include <filesystem>
 #include <fstream>
@@ -32,8 +33,6 @@ Description
 
 namespace mps
 {
-
-class dictionary;
 
 //- What a function object may need besides the particles
 struct functionObjectContext
@@ -55,6 +54,11 @@ struct functionObjectContext
 class functionObject
 {
 public:
+    static constexpr const char* familyName = "function object";
+    //- Constructors by type: (name, the entry's dictionary, context)
+    using table = runTimeSelectionTable<functionObject, const std::string&, const dictionary&,
+                                        const functionObjectContext&>;
+
     functionObject(const std::string& name, const dictionary& d);
     virtual ~functionObject() = default;
 

@@ -1,4 +1,4 @@
-#include "functionObjects/energy.H"
+#include "functionObjects/energy/energy.H"
 
 #include "io/dictionary.H"
 
@@ -9,6 +9,11 @@
 
 namespace mps::functionObjects
 {
+
+namespace
+{
+const functionObject::table::add<energy> registration("energy");
+}
 
 energy::energy(const std::string& name, const dictionary& d, const functionObjectContext& context)
     : functionObject(name, d), mass_(context.rho * std::pow(context.l0, nDim)), g_(context.g),

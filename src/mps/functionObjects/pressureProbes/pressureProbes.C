@@ -1,4 +1,4 @@
-#include "functionObjects/pressureProbes.H"
+#include "functionObjects/pressureProbes/pressureProbes.H"
 
 #include "io/dictionary.H"
 #include "kernel/weight.H"
@@ -8,6 +8,11 @@
 
 namespace mps::functionObjects
 {
+
+namespace
+{
+const functionObject::table::add<pressureProbes> registration("pressureProbes");
+}
 
 pressureProbes::pressureProbes(const std::string& name, const dictionary& d, const functionObjectContext& context)
     : functionObject(name, d), points_(d.get<std::vector<vector>>("points")), radius_(context.radius)
