@@ -4,7 +4,6 @@ add_executable(mpsOvertoppingFoam
   solvers/mpsOvertoppingFoam/setDeltaT.C
   solvers/mpsOvertoppingFoam/predictor.C solvers/mpsOvertoppingFoam/surfaceLayer.C
   solvers/mpsOvertoppingFoam/pressureCorrector.C
-  solvers/mpsOvertoppingFoam/corrector.C
   solvers/mpsOvertoppingFoam/checkParticles.C
   solvers/mpsOvertoppingFoam/writeFields.C
 )

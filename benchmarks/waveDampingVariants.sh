@@ -53,9 +53,9 @@ want negativePressureKept && variant negativePressureKept 's/clipNegativePressur
 want relaxation0.4 && variant relaxation0.4 's/relaxation: 0.2 /relaxation: 0.4 /' "" ""
 want relaxation0.7 && variant relaxation0.7 's/relaxation: 0.2 /relaxation: 0.7 /' "" ""
 want relaxation1 && variant relaxation1 's/relaxation: 0.2 /relaxation: 1.0 /' "" ""
-want mixed && variant mixed 's/source: numberDensity /source: mixed /' "" ""
-want mixed0.05 && variant mixed0.05 's/source: numberDensity /source: mixed\n  mixedWeight: 0.05 /' "" ""
-want higherOrder && variant higherOrder 's/source: numberDensity /source: higherOrder /' "" ""
+want mixed && variant mixed 's/source: numberDensity /source: mixed /; /^  relaxation:/d' "" ""
+want mixed0.05 && variant mixed0.05 's/source: numberDensity /source: mixed\n  mixedWeight: 0.05 /; /^  relaxation:/d' "" ""
+want higherOrder && variant higherOrder 's/source: numberDensity /source: higherOrder /; /^  relaxation:/d' "" ""
 # The consistent gradient, kept apart at short range by the collision model only (doc/waves.md)
 want plainGradientCollision0.85 && variant plainGradientCollision0.85 's/type: minimumPressure/type: plain/; s/distance: 0.5 /distance: 0.85 /' "" ""
 exit 0

@@ -8,6 +8,8 @@ add_library(mpsCore
   kernel/discretisation.C
   neighbour/neighbourList.C
   operators/operators.C
+  operators/laplacian/laplacianModel/laplacianModel.C
+  operators/laplacian/standard/standard.C
   freeSurface/freeSurfaceCriterion/freeSurfaceCriterion.C
   freeSurface/numberDensity/numberDensity.C
   freeSurface/auxiliaryCells/auxiliaryCells.C
@@ -28,6 +30,14 @@ add_library(mpsCore
   functionObjects/energy/energy.C
   functionObjects/incompressibility/incompressibility.C
   pressure/poissonSystem.C
+  pressure/gradient/pressureGradient/pressureGradient.C
+  pressure/gradient/minimumPressure/minimumPressure.C
+  pressure/gradient/plain/plain.C
+  pressure/source/ppeSource/ppeSource.C
+  pressure/source/numberDensity/numberDensity.C
+  pressure/source/mixed/mixed.C
+  pressure/source/higherOrder/higherOrder.C
+  pressure/projection/projection.C
   boundary/particleGenerator/particleGenerator.C
   io/dictionary.C
   io/particleFile.C

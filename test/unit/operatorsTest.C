@@ -1,5 +1,9 @@
 // The MPS operators on an interior lattice particle: exact for the fields they are built for.
+#include "io/dictionary.H"
+#include "operators/laplacian/standard/standard.H"
 #include "operators/operators.H"
+#include "pressure/gradient/minimumPressure/minimumPressure.H"
+#include "pressure/gradient/plain/plain.H"
 #include "testLattice.H"
 
 #include <gtest/gtest.h>
@@ -21,6 +25,12 @@ struct latticeFixture : ::testing::Test
     //- The middle particle: its full neighbourhood lies inside the lattice
     std::size_t centre = (side / 2) * side + side / 2;
 
+    //- The models of a case that names no coefficients
+    const dictionary noEntries = dictionary::parse("", "system/mpsSchemes");
+    const pressureGradients::plain plainGradient{noEntries, disc};
+    const pressureGradients::minimumPressure minimumPressureGradient{noEntries, disc};
+    const laplacianModels::standard laplacian{noEntries, disc};
+
     void SetUp() override { list.build(p.position, disc.largestRadius()); }
 };
 
@@ -41,7 +51,7 @@ TEST_F(latticeFixture, plainGradientOfLinearFieldIsExact)
     std::vector<scalar> phi(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) phi[i] = 2.0 + slope.dot(p.position[i]);
     std::vector<vector> grad;
-    operators::gradient(p, list, phi, disc.reGradient, disc.gradient.n0, operators::gradientForm::plain, grad);
+    plainGradient.apply(p, list, phi, grad);
     EXPECT_NEAR(grad[centre].x(), slope.x(), 1e-12);
     EXPECT_NEAR(grad[centre].y(), slope.y(), 1e-12);
 }
@@ -53,9 +63,8 @@ TEST_F(latticeFixture, minimumPressureGradientPushesAwayFromHighPressure)
     std::vector<scalar> phi(p.size());
     for (std::size_t i = 0; i < p.size(); ++i) phi[i] = 100.0 * p.position[i].x();
     std::vector<vector> plain, minimum;
-    operators::gradient(p, list, phi, disc.reGradient, disc.gradient.n0, operators::gradientForm::plain, plain);
-    operators::gradient(p, list, phi, disc.reGradient, disc.gradient.n0, operators::gradientForm::minimumPressure,
-                        minimum);
+    plainGradient.apply(p, list, phi, plain);
+    minimumPressureGradient.apply(p, list, phi, minimum);
     EXPECT_GT(minimum[centre].x(), plain[centre].x());
     EXPECT_NEAR(minimum[centre].y(), 0.0, 1e-9);
 }
@@ -105,10 +114,10 @@ TEST_F(latticeFixture, laplacianOfQuadraticFieldIsExact)
         u[i] = vector(x.x() * x.x(), 5.0 * x.y() * x.y());          // lap = (2, 10)
     }
     std::vector<scalar> lap;
-    operators::laplacian(p, list, phi, disc.reLaplacian, disc.laplacian, lap);
+    laplacian.apply(p, list, phi, lap);
     EXPECT_NEAR(lap[centre], 12.0, 1e-9);
     std::vector<vector> lapU;
-    operators::laplacian(p, list, u, disc.reLaplacian, disc.laplacian, lapU);
+    laplacian.apply(p, list, u, lapU);
     EXPECT_NEAR(lapU[centre].x(), 2.0, 1e-9);
     EXPECT_NEAR(lapU[centre].y(), 10.0, 1e-9);
 }
@@ -124,7 +133,7 @@ TEST_F(latticeFixture, dummyParticlesCountInNumberDensityOnly)
         phi[k] = 1e6;
     }
     std::vector<scalar> lap, n;
-    operators::laplacian(p, list, phi, disc.reLaplacian, disc.laplacian, lap);
+    laplacian.apply(p, list, phi, lap);
     EXPECT_EQ(lap[centre], 0.0);
     operators::numberDensity(p, list, disc.reNumberDensity, n);
     EXPECT_NEAR(n[centre], disc.numberDensity.n0, 1e-12);

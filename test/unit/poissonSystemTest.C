@@ -1,7 +1,13 @@
 // Assembly of the pressure Poisson equation on small known layouts.
 #include "core/parallel.H"
+#include "io/dictionary.H"
 #include "neighbour/neighbourList.H"
+#include "operators/laplacian/standard/standard.H"
+#include "operators/operators.H"
 #include "pressure/poissonSystem.H"
+#include "pressure/source/higherOrder/higherOrder.H"
+#include "pressure/source/mixed/mixed.H"
+#include "pressure/source/numberDensity/numberDensity.H"
 #include "testLattice.H"
 
 #include <gtest/gtest.h>
@@ -20,12 +26,19 @@ struct assembled
     std::map<std::pair<int, int>, double> entries;
 };
 
-assembled assembleOn(const particles& p, const kernel::discretisation& disc, const pressure::sourceSettings& s,
-                     double rho, double dt)
+//- The models of the default case
+const dictionary noEntries = dictionary::parse("", "system/mpsSchemes");
+
+//- Assembled with the standard Laplacian and the number-density source of relaxation gamma
+assembled assembleOn(const particles& p, const kernel::discretisation& disc, double rho, double dt, double gamma = 0.2,
+                     double compressibility = 0.45e-9)
 {
     neighbourList list;
     list.build(p.position, disc.largestRadius());
-    assembled a{pressure::assemble(p, list, disc, s, rho, dt), {}};
+    const laplacianModels::standard laplacian(noEntries, disc);
+    const ppeSources::numberDensity source(
+        dictionary::parse("relaxation: " + dictionary::text(gamma) + "\n", "pressurePoisson"), disc);
+    assembled a{pressure::assemble(p, list, laplacian, source, compressibility, rho, dt), {}};
     for (std::size_t r = 0; r < a.system.size(); ++r)
     {
         for (auto k = a.system.rowOffsets[r]; k < a.system.rowOffsets[r + 1]; ++k)
@@ -50,16 +63,15 @@ TEST(poissonSystem, blockWithSurfaceRing)
         p.freeSurface[i] = (ix == 0 || iy == 0 || ix == 8 || iy == 8);
         p.numberDensity[i] = disc.numberDensity.n0 * (1.0 + 0.001 * ix);
     }
-    pressure::sourceSettings s;
-    s.relaxation = 0.2;
-    s.compressibility = 1e-9;
-    const auto a = assembleOn(p, disc, s, rho, dt);
+    const double relaxation = 0.2, compressibility = 1e-9;
+    const auto a = assembleOn(p, disc, rho, dt, relaxation, compressibility);
     ASSERT_EQ(a.system.size(), 81u);
     EXPECT_EQ(a.system.unknowns(), 49u);
     EXPECT_EQ(a.system.referencedClusters, 0u);
 
-    const double c = disc.laplacianCoefficient();
-    const double alpha = s.compressibility * rho / (dt * dt);
+    const double c = laplacianModels::standard(noEntries, disc).coefficient();
+    EXPECT_DOUBLE_EQ(c, 2.0 * nDim / (disc.laplacian.lambda * disc.laplacian.n0));
+    const double alpha = compressibility * rho / (dt * dt);
     for (std::size_t r = 0; r < a.system.size(); ++r)
     {
         const std::size_t i = a.system.particleOf[r];
@@ -93,7 +105,7 @@ TEST(poissonSystem, blockWithSurfaceRing)
         EXPECT_GE(a.entries.at({static_cast<int>(r), static_cast<int>(r)}) + offDiagonal, alpha * (1 - 1e-12));
         const double expectedRhs =
             a.system.dirichlet[r] ? 0.0
-                                  : s.relaxation * rho / (dt * dt) * (p.numberDensity[i] / disc.numberDensity.n0 - 1.0);
+                                  : relaxation * rho / (dt * dt) * (p.numberDensity[i] / disc.numberDensity.n0 - 1.0);
         EXPECT_NEAR(a.system.rhs[r], expectedRhs, 1e-9 * std::abs(expectedRhs));
     }
 }
@@ -101,55 +113,74 @@ TEST(poissonSystem, blockWithSurfaceRing)
 namespace
 {
 
-//- A 7 x 7 block with a free-surface rim, n* and <div u*> varying from particle to particle, and
-//  the rhs that assemble() gives it under a velocity-divergence source; expected(e, div) is the
-//  source of a particle with number-density error e and divergence div
-template <class Expected> void checkDivergenceSource(const pressure::sourceSettings& s, Expected expected)
+//- A 7 x 7 block with a free-surface rim, n* and u* varying from particle to particle, and the rhs
+//  that assemble() gives it under a velocity-divergence source; expected(e, div, rho, dt) is the
+//  source of a particle with number-density error e and the divergence div that
+//  divergenceOf(p, list) computes
+template <class Source, class Divergence, class Expected>
+void checkDivergenceSource(const std::string& entries, Divergence divergenceOf, Expected expected)
 {
     const double l0 = 0.01, rho = 1000.0, dt = 1e-3;
     const kernel::discretisation disc(l0, 2.1, 2.1, 3.1);
     particles p = test::squareLattice(7, 7, l0);
-    std::vector<double> divergence(p.size());
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         p.freeSurface[i] = i % 7 == 0 || i % 7 == 6 || i / 7 == 0 || i / 7 == 6;
         p.numberDensity[i] = disc.numberDensity.n0 * (1.0 - 0.01 + 0.004 * (i % 5));
-        divergence[i] = -0.3 + 0.013 * static_cast<double>(i);
+        const vector& x = p.position[i];
+        p.velocity[i] = vector(0.3 * std::sin(50.0 * x.y()) - 2.0 * x.x(), 0.1 + 4.0 * x.x() * x.y());
     }
     neighbourList list;
     list.build(p.position, disc.largestRadius());
-    const auto system = pressure::assemble(p, list, disc, s, rho, dt, &divergence);
+    Source source(dictionary::parse(entries, "pressurePoisson"), disc);
+    source.prepare(p, list);
+    const std::vector<double> divergence = divergenceOf(p, list, disc);
+    const auto system =
+        pressure::assemble(p, list, laplacianModels::standard(noEntries, disc), source, 0.45e-9, rho, dt);
     ASSERT_EQ(system.unknowns(), 25u);
     for (std::size_t r = 0; r < system.size(); ++r)
     {
         if (system.dirichlet[r]) continue;
         const std::size_t i = system.particleOf[r];
         const double want = expected(p.numberDensity[i] / disc.numberDensity.n0 - 1.0, divergence[i], rho, dt);
+        EXPECT_GT(std::abs(divergence[i]), 0.1) << "particle " << i;
         EXPECT_NEAR(system.rhs[r], want, 1e-9 * std::abs(want) + 1e-9);
     }
-    EXPECT_THROW(pressure::assemble(p, list, disc, s, rho, dt), std::logic_error) << "no divergence given";
 }
 
 } // namespace
 
-// The mixed source (Tanaka & Masunaga 2010): -(1 - g) rho/dt <div u*> + g rho/dt^2 (n* - n0)/n0.
+// The mixed source (Tanaka & Masunaga 2010): -(1 - g) rho/dt <div u*> + g rho/dt^2 (n* - n0)/n0,
+// <div u*> the MPS divergence of the gradient radius.
 TEST(poissonSystem, mixedSource)
 {
-    pressure::sourceSettings s;
-    s.type = pressure::sourceSettings::sourceType::mixed;
-    s.mixedWeight = 0.05;
-    checkDivergenceSource(s, [](double e, double div, double rho, double dt)
-                          { return -(1.0 - 0.05) * rho / dt * div + 0.05 * rho / (dt * dt) * e; });
+    checkDivergenceSource<ppeSources::mixed>(
+        "source: mixed\nmixedWeight: 0.05\n",
+        [](const particles& p, const neighbourList& list, const kernel::discretisation& disc)
+        {
+            std::vector<double> div;
+            operators::divergence(p, list, p.velocity, disc.reGradient, disc.gradient.n0, div);
+            return div;
+        },
+        [](double e, double div, double rho, double dt)
+        { return -(1.0 - 0.05) * rho / dt * div + 0.05 * rho / (dt * dt) * e; });
 }
 
 // The higher-order source with error compensation (Khayyer & Gotoh 2009, 2011):
-// -(1 + |e|) rho/dt div + |dt div| rho/dt^2 e, e = (n* - n0)/n0.
+// -(1 + |e|) rho/dt div + |dt div| rho/dt^2 e, e = (n* - n0)/n0, div = -(1/n0) Dn*/Dt.
 TEST(poissonSystem, higherOrderSource)
 {
-    pressure::sourceSettings s;
-    s.type = pressure::sourceSettings::sourceType::higherOrder;
-    checkDivergenceSource(s, [](double e, double div, double rho, double dt)
-                          { return -(1.0 + std::abs(e)) * rho / dt * div + std::abs(dt * div) * rho / (dt * dt) * e; });
+    checkDivergenceSource<ppeSources::higherOrder>(
+        "source: higherOrder\n",
+        [](const particles& p, const neighbourList& list, const kernel::discretisation& disc)
+        {
+            std::vector<double> div;
+            operators::numberDensityRateDivergence(p, list, p.velocity, disc.reNumberDensity, disc.numberDensity.n0,
+                                                   div);
+            return div;
+        },
+        [](double e, double div, double rho, double dt)
+        { return -(1.0 + std::abs(e)) * rho / dt * div + std::abs(dt * div) * rho / (dt * dt) * e; });
 }
 
 // Dummy particles carry no unknown and add nothing to the matrix; an island with no surface
@@ -162,7 +193,7 @@ TEST(poissonSystem, dummiesAndUngroundedIsland)
     for (std::size_t i = 0; i < 6; ++i) p.type[i] = particleType::dummy; // bottom row
     for (std::size_t i = 0; i < p.size(); ++i) p.numberDensity[i] = disc.numberDensity.n0;
     p.numberDensity[20] = 0.9 * disc.numberDensity.n0;
-    const auto a = assembleOn(p, disc, pressure::sourceSettings{}, 1000.0, 1e-3);
+    const auto a = assembleOn(p, disc, 1000.0, 1e-3);
     EXPECT_EQ(a.system.referencedClusters, 1u);
     EXPECT_EQ(a.system.size(), 36u - 6u);
     EXPECT_EQ(a.system.unknowns(), 36u - 6u - 1u);
@@ -170,7 +201,7 @@ TEST(poissonSystem, dummiesAndUngroundedIsland)
     for (std::size_t i = 0; i < 6; ++i) EXPECT_EQ(a.system.rowOf[i], -1);
     // Coincident particles (r = 0) must not leave a hole in a row.
     p.append(p.position[14], particleType::fluid, 100, 0);
-    const auto b = assembleOn(p, disc, pressure::sourceSettings{}, 1000.0, 1e-3);
+    const auto b = assembleOn(p, disc, 1000.0, 1e-3);
     for (std::size_t r = 0; r < b.system.size(); ++r)
     {
         for (auto k = b.system.rowOffsets[r] + 1; k < b.system.rowOffsets[r + 1]; ++k)
@@ -204,12 +235,12 @@ TEST(poissonSystem, islandsGiveTheSameSystemOnEveryThreadCount)
     }
     const int threads = threadCount();
     setThreadCount(1);
-    const auto serial = assembleOn(p, disc, pressure::sourceSettings{}, 1000.0, 1e-3);
+    const auto serial = assembleOn(p, disc, 1000.0, 1e-3);
     EXPECT_EQ(serial.system.referencedClusters, 3u);
     for (int t : {2, 3, 4})
     {
         setThreadCount(t);
-        const auto threaded = assembleOn(p, disc, pressure::sourceSettings{}, 1000.0, 1e-3);
+        const auto threaded = assembleOn(p, disc, 1000.0, 1e-3);
         EXPECT_EQ(threaded.system.referencedClusters, serial.system.referencedClusters) << t << " threads";
         EXPECT_EQ(threaded.system.dirichlet, serial.system.dirichlet) << t << " threads";
         EXPECT_EQ(threaded.entries, serial.entries) << t << " threads";

@@ -1,7 +1,9 @@
 // The Trilinos solve: every solver and preconditioner the case can choose solves an assembled PPE.
 #include "io/dictionary.H"
 #include "neighbour/neighbourList.H"
+#include "operators/laplacian/standard/standard.H"
 #include "pressure/pressureSolver.H"
+#include "pressure/source/numberDensity/numberDensity.H"
 #include "testLattice.H"
 
 #include <gtest/gtest.h>
@@ -31,7 +33,9 @@ pressure::poissonSystem hydrostaticLikeSystem(neighbourList& list, double drift 
         p.position[i].y() += 0.05 * l0 * drift * std::sin(0.11 * static_cast<double>(i));
     }
     list.build(p.position, disc.largestRadius());
-    return pressure::assemble(p, list, disc, pressure::sourceSettings{}, 1000.0, 1e-3, nullptr, std::move(storage));
+    const dictionary noEntries = dictionary::parse("", "system/mpsSchemes");
+    return pressure::assemble(p, list, laplacianModels::standard(noEntries, disc),
+                              ppeSources::numberDensity(noEntries, disc), 0.45e-9, 1000.0, 1e-3, std::move(storage));
 }
 
 double relativeResidual(const pressure::poissonSystem& s, const std::vector<double>& x)

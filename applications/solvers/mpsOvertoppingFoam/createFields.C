@@ -54,10 +54,7 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
     // Method.
     const dictionary schemes = dictionary::read(caseDir_, "system/mpsSchemes");
     disc_ = kernel::discretisation::read(schemes, info_.particleSpacing);
-    const dictionary grad = schemes.subDictOrEmpty("gradient");
-    const std::string form = grad.getChoice("type", {"minimumPressure", "plain"}, "minimumPressure");
-    gradientForm_ = form == "plain" ? operators::gradientForm::plain : operators::gradientForm::minimumPressure;
-    grad.checkUnknownKeys();
+    laplacian_ = laplacianModel::New(schemes, disc_);
     const dictionary fs = schemes.subDictOrEmpty("freeSurface");
     freeSurface_ = freeSurface::freeSurfaceCriterion::New(fs, disc_.l0);
     spray_ = freeSurface::sprayCriterion::New(fs, disc_.l0);
@@ -65,7 +62,9 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
     surfaceTension_ = surfaceTensionModel::New(schemes, {props_.sigma, disc_.l0, freeSurface_->hasOwnLayer()});
     particles_.enableSurfaceFields(freeSurface_->hasOwnLayer(), surfaceTension_ != nullptr, spray_ != nullptr);
     collision_ = collision::New(schemes, disc_.l0);
-    source_ = pressure::sourceSettings::read(schemes);
+    projection_ = std::make_unique<pressure::projection>(
+        schemes, disc_, *laplacian_, *freeSurface_,
+        std::make_unique<pressure::pressureSolver>(dictionary::read(caseDir_, "system/mpsSolution")), props_.rho);
     const dictionary domain = schemes.subDictOrEmpty("domain");
     removeLeavingParticles_ = domain.getChoice("leaving", {"stop", "remove"}, "stop") == "remove";
     domain.checkUnknownKeys();
@@ -100,8 +99,8 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
                      [](const auto& f) { return f->name() == "incompressibility"; }))
     {
         const dictionary entry = dictionary::parse("type: incompressibility\n", "incompressibility (default)");
-        functionObjects_.push_back(functionObject::table::New("incompressibility", entry, "type", "incompressibility",
-                                                              entry, context));
+        functionObjects_.push_back(
+            functionObject::table::New("incompressibility", entry, "type", "incompressibility", entry, context));
     }
     if (!functionObjects_.empty() && std::filesystem::exists(caseDir_ / start->name / "uniform/functionObjects"))
     {
@@ -112,8 +111,6 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
         }
     }
     for (auto& f : functionObjects_) f->execute(particles_, time_, 0.0);
-
-    pressureSolver_ = std::make_unique<pressure::pressureSolver>(dictionary::read(caseDir_, "system/mpsSolution"));
 
     std::cout << "l0 = " << disc_.l0 << " m; radii [l0]: numberDensity " << disc_.reNumberDensity / disc_.l0
               << ", gradient " << disc_.reGradient / disc_.l0 << ", laplacian " << disc_.reLaplacian / disc_.l0
@@ -132,6 +129,6 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
         std::cout << " " << f->name() << " (" << f->file().lexically_relative(caseDir_).string() << ")";
     std::cout << (functionObjects_.empty() ? " none\n" : "\n")
               << "Surface tension: " << (surfaceTension_ ? surfaceTension_->description() : std::string("none")) << "\n"
-              << "Pressure solver: " << pressureSolver_->description() << ", tolerance " << pressureSolver_->tolerance()
-              << "\n\n";
+              << "Pressure solver: " << projection_->solver().description() << ", tolerance "
+              << projection_->solver().tolerance() << "\n\n";
 }

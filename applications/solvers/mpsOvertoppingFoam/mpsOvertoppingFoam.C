@@ -134,7 +134,7 @@ int mpsSolver::run()
                 surfaceTensionForce();
                 predictor();
                 pressureCorrector();
-                corrector();
+                measureAcceleration();
                 if (tooStiff())
                 {
                     std::ostringstream s;
@@ -184,9 +184,9 @@ int mpsSolver::run()
               << "Run summary: " << steps << " steps, " << particles_.size() << " particles, wall time " << wall
               << " s, " << (steps ? 1e3 * wall / steps : 0.0) << " ms/step, "
               << (steps ? 1e6 * wall / (double(steps) * particles_.size()) : 0.0) << " us/particle-step\n"
-              << "PPE iterations: mean " << (steps ? double(ppeIterations_) / steps : 0.0) << ", max "
-              << ppeMaxIterations_ << ", not converged in " << ppeNotConverged_ << " step(s); neighbour lists built "
-              << neighbourRebuilds_ << " times\n"
+              << "PPE iterations: mean " << (steps ? double(projection_->solves().iterations) / steps : 0.0) << ", max "
+              << projection_->solves().maxIterations << ", not converged in " << projection_->solves().notConverged
+              << " step(s); neighbour lists built " << neighbourRebuilds_ << " times\n"
               << "Steps repeated with a shorter deltaT (acceleration limit): " << rejectedSteps_ << "\n"
               << "Fluid particles: " << particles_.count(particleType::fluid) << " at the end, " << removedParticles_
               << " removed on leaving the domain\n";

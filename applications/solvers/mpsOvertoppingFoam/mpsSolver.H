@@ -6,11 +6,12 @@ Description
     The standard MPS time step of mpsOvertoppingFoam (Koshizuka & Oka 1996),
     one stage per file:
 
-        setDeltaT.C          the time step from its stability limits and the write times
+        setDeltaT.C          the time step from its stability limits and the write times, and
+                             the acceleration of the step taken, which limits the next
         surfaceLayer.C       surface layer and surface tension at the start of a step
         predictor.C          explicit viscosity, gravity and surface tension, u* and r*, collisions
-        pressureCorrector.C  n*, free surface, PPE assembly and Belos solve
-        corrector.C          u = u* - dt/rho grad p, r = r* + dt u'
+        pressureCorrector.C  the pressure step (pressure::projection): n*, free surface, PPE,
+                             solve, u = u* - dt/rho grad p, r = r* + dt u'
         checkParticles.C     NaN and escape diagnosis; removal of water leaving an open domain
         writeFields.C        time directories, the .pvd series, purgeWrite
         createFields.C       reads the case and the starting state
@@ -20,6 +21,7 @@ Description
 #include "boundary/collision/collision.H"
 #include "boundary/dampingZone/dampingZone.H"
 #include "boundary/waveMaker/waveMaker.H"
+#include "core/blowUp.H"
 #include "core/memoryUsage.H"
 #include "core/phaseTimers.H"
 #include "core/physicalProperties.H"
@@ -29,8 +31,10 @@ Description
 #include "io/timeDirectories.H"
 #include "kernel/discretisation.H"
 #include "neighbour/neighbourList.H"
+#include "operators/laplacian/laplacianModel/laplacianModel.H"
 #include "operators/operators.H"
 #include "pressure/pressureSolver.H"
+#include "pressure/projection/projection.H"
 #include "surfaceTension/surfaceTensionModel/surfaceTensionModel.H"
 #include "time/timeControl.H"
 
@@ -38,13 +42,6 @@ Description
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
-
-//- A run that cannot go on: NaN, a particle leaving the domain.
-class blowUp : public std::runtime_error
-{
-public:
-    using std::runtime_error::runtime_error;
-};
 
 class mpsSolver
 {
@@ -77,7 +74,8 @@ private:
     void markOutputLayers();
     void predictor();
     void pressureCorrector();
-    void corrector();
+    //- The largest fluid acceleration of the step just taken, for the next step's limit
+    void measureAcceleration();
     void checkParticles();
     //- Did the step just taken accelerate the water more than its dt allows (adjustTimeStep on)?
     bool tooStiff() const;
@@ -99,7 +97,8 @@ private:
     std::filesystem::file_time_type controlDictStamp_;
     mps::physicalProperties props_;
     mps::kernel::discretisation disc_;
-    mps::operators::gradientForm gradientForm_ = mps::operators::gradientForm::minimumPressure;
+    //- The Laplacian of the viscous term and of the PPE
+    std::unique_ptr<mps::laplacianModel> laplacian_;
     std::unique_ptr<mps::freeSurface::freeSurfaceCriterion> freeSurface_;
     //- Null when spray is not classified
     std::unique_ptr<mps::freeSurface::sprayCriterion> spray_;
@@ -111,8 +110,7 @@ private:
     std::unique_ptr<mps::waveMaker> waveMaker_;
     std::unique_ptr<mps::dampingZone> dampingZone_;
     std::vector<std::unique_ptr<mps::functionObject>> functionObjects_;
-    mps::pressure::sourceSettings source_;
-    std::unique_ptr<mps::pressure::pressureSolver> pressureSolver_;
+    std::unique_ptr<mps::pressure::projection> projection_;
     //- Fluid particles that leave the domain box are removed and counted (else: the run stops)
     bool removeLeavingParticles_ = false;
     long removedParticles_ = 0;
@@ -163,9 +161,5 @@ private:
     std::size_t startupFileBytes_ = mps::fileBackedResidentBytes();
     std::size_t firstStepFileBytes_ = 0;
     mps::phaseTimers timers_;
-    long ppeIterations_ = 0;
-    int ppeMaxIterations_ = 0;
-    long ppeNotConverged_ = 0;
     long neighbourRebuilds_ = 0;
-    bool warnedSealedCluster_ = false;
 };

@@ -43,7 +43,7 @@ void mpsSolver::predictor()
         std::vector<vector> lapU;
         if (props_.nu > 0.0)
         {
-            operators::laplacian(particles_, list_, particles_.velocity, disc_.reLaplacian, disc_.laplacian, lapU);
+            laplacian_->apply(particles_, list_, particles_.velocity, lapU);
         }
         const scalar dt = deltaT_;
         forEachParticle(particles_.size(),

@@ -1,5 +1,6 @@
 #include "mpsSolver.H"
 
+#include "core/parallel.H"
 #include "io/dictionary.H"
 
 #include <algorithm>
@@ -116,4 +117,22 @@ void mpsSolver::checkFixedDeltaT(const timeControl& control) const
         s << ", so the run would not be stable; set adjustTimeStep: true, or deltaT <= " << limit.value;
         dictionary::read(caseDir_, "system/controlDict").fail("deltaT", s.str());
     }
+}
+
+void mpsSolver::measureAcceleration()
+{
+    // The acceleration of this step, everything included, for the next step's limit.
+    const std::size_t fastest =
+        indexOfLargest(particles_.size(),
+                       [&](std::size_t i)
+                       {
+                           if (particles_.type[i] != particleType::fluid)
+                               return -std::numeric_limits<scalar>::infinity();
+                           return (particles_.velocity[i] - stepStartVelocity_[i]).squaredNorm();
+                       });
+    scalar maxAcceleration2 = 0.0;
+    if (fastest < particles_.size())
+        maxAcceleration2 = (particles_.velocity[fastest] - stepStartVelocity_[fastest]).squaredNorm();
+    if (maxAcceleration2 > 0.0) fastestAccelerated_ = particles_.id[fastest];
+    maxAcceleration_ = std::sqrt(maxAcceleration2) / deltaT_;
 }

@@ -45,9 +45,6 @@ struct discretisation
     static discretisation read(const dictionary& schemes, scalar spacing);
 
     scalar largestRadius() const;
-
-    //- Coefficient 2D/(lambda n0) of the Laplacian [1/m^2]
-    scalar laplacianCoefficient() const { return 2.0 * nDim / (laplacian.lambda * laplacian.n0); }
 };
 
 } // namespace mps::kernel

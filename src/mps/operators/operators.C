@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <type_traits>
-
 namespace mps::operators
 {
 
@@ -24,82 +22,6 @@ void numberDensity(const particles& p, const neighbourList& list, scalar re, std
                             sum += weight((p.position[j] - p.position[i]).norm(), re);
                         }
                         n[i] = sum;
-                    });
-}
-
-void gradient(const particles& p, const neighbourList& list, const std::vector<scalar>& phi, scalar re, scalar n0,
-              gradientForm form, std::vector<vector>& result)
-{
-    result.assign(p.size(), vector::Zero());
-    const scalar factor = nDim / n0;
-    const scalar re2 = re * re;
-    forEachParticle(p.size(),
-                    [&](std::size_t i)
-                    {
-                        if (p.type[i] == particleType::dummy)
-                        {
-                            return;
-                        }
-                        // phi_hat: phi_i itself (plain) or the minimum over i and its neighbours within re
-                        scalar phiHat = phi[i];
-                        if (form == gradientForm::minimumPressure)
-                        {
-                            for (const std::int32_t j : list.neighbours(i))
-                            {
-                                if (p.type[j] != particleType::dummy
-                                    && (p.position[j] - p.position[i]).squaredNorm() < re2)
-                                {
-                                    phiHat = std::min(phiHat, phi[j]);
-                                }
-                            }
-                        }
-                        vector sum = vector::Zero();
-                        for (const std::int32_t j : list.neighbours(i))
-                        {
-                            if (p.type[j] == particleType::dummy)
-                            {
-                                continue;
-                            }
-                            const vector rij = p.position[j] - p.position[i];
-                            const scalar r2 = rij.squaredNorm();
-                            const scalar w = weight(std::sqrt(r2), re);
-                            if (w > 0.0)
-                            {
-                                const scalar difference = phi[j] - phiHat;
-                                sum += difference * w / r2 * rij;
-                            }
-                        }
-                        result[i] = factor * sum;
-                    });
-}
-
-template <class Value>
-void laplacian(const particles& p, const neighbourList& list, const std::vector<Value>& phi, scalar re,
-               const kernel::latticeConstants& lattice, std::vector<Value>& result)
-{
-    Value zero;
-    if constexpr (std::is_same_v<Value, scalar>)
-        zero = 0.0;
-    else
-        zero = Value::Zero();
-    result.assign(p.size(), zero);
-    const scalar factor = 2.0 * nDim / (lattice.lambda * lattice.n0);
-    forEachParticle(p.size(),
-                    [&](std::size_t i)
-                    {
-                        if (p.type[i] == particleType::dummy)
-                        {
-                            return;
-                        }
-                        Value sum = zero;
-                        for (const std::int32_t j : list.neighbours(i))
-                        {
-                            if (p.type[j] != particleType::dummy)
-                            {
-                                sum += (phi[j] - phi[i]) * weight((p.position[j] - p.position[i]).norm(), re);
-                            }
-                        }
-                        result[i] = factor * sum;
                     });
 }
 
@@ -146,10 +68,5 @@ void numberDensityRateDivergence(const particles& p, const neighbourList& list, 
                         result[i] = sum / n0;
                     });
 }
-
-template void laplacian<scalar>(const particles&, const neighbourList&, const std::vector<scalar>&, scalar,
-                                const kernel::latticeConstants&, std::vector<scalar>&);
-template void laplacian<vector>(const particles&, const neighbourList&, const std::vector<vector>&, scalar,
-                                const kernel::latticeConstants&, std::vector<vector>&);
 
 } // namespace mps::operators

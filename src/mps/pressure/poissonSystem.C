@@ -1,8 +1,9 @@
 #include "pressure/poissonSystem.H"
 
 #include "core/parallel.H"
-#include "io/dictionary.H"
 #include "neighbour/neighbourList.H"
+#include "operators/laplacian/laplacianModel/laplacianModel.H"
+#include "pressure/source/ppeSource/ppeSource.H"
 
 #include <algorithm>
 #include <cmath>
@@ -11,32 +12,6 @@
 
 namespace mps::pressure
 {
-
-sourceSettings sourceSettings::read(const dictionary& schemes)
-{
-    const dictionary dict = schemes.subDictOrEmpty("pressurePoisson");
-    sourceSettings s;
-    const std::string type = dict.getChoice("source", {"numberDensity", "mixed", "higherOrder"}, "numberDensity");
-    s.type = type == "mixed"         ? sourceSettings::sourceType::mixed
-             : type == "higherOrder" ? sourceSettings::sourceType::higherOrder
-                                     : sourceSettings::sourceType::numberDensity;
-    s.mixedWeight = dict.getOrDefault<double>("mixedWeight", s.mixedWeight);
-    if (!(s.mixedWeight >= 0.0 && s.mixedWeight <= 1.0))
-        dict.fail("mixedWeight", "keyword 'mixedWeight': expected a value in [0, 1]");
-    s.relaxation = dict.getOrDefault<double>("relaxation", s.relaxation);
-    s.compressibility = dict.getOrDefault<double>("compressibility", s.compressibility);
-    s.clipNegativePressure = dict.getOrDefault<bool>("clipNegativePressure", s.clipNegativePressure);
-    if (!(s.relaxation > 0.0 && s.relaxation <= 1.0))
-    {
-        dict.fail("relaxation", "keyword 'relaxation': expected a value in (0, 1]");
-    }
-    if (!(s.compressibility >= 0.0 && std::isfinite(s.compressibility)))
-    {
-        dict.fail("compressibility", "keyword 'compressibility': expected a value >= 0 [1/Pa]");
-    }
-    dict.checkUnknownKeys();
-    return s;
-}
 
 std::size_t poissonSystem::unknowns() const
 {
@@ -91,16 +66,12 @@ private:
 
 } // namespace
 
-poissonSystem assemble(const particles& p, const neighbourList& list, const kernel::discretisation& disc,
-                       const sourceSettings& source, scalar rho, scalar dt, const std::vector<scalar>* divergence,
+poissonSystem assemble(const particles& p, const neighbourList& list, const laplacianModel& laplacian,
+                       const ppeSource& source, scalar compressibility, scalar rho, scalar dt,
                        std::shared_ptr<entryStorage> storage)
 {
-    const bool mixed = source.type == sourceSettings::sourceType::mixed;
-    const bool higherOrder = source.type == sourceSettings::sourceType::higherOrder;
-    if (source.usesDivergence() && (!divergence || divergence->size() != p.size()))
-        throw std::logic_error("pressure::assemble: this source needs the velocity divergence of every particle");
     const std::size_t n = p.size();
-    const scalar re = disc.reLaplacian;
+    const scalar re = laplacian.radius();
     const scalar re2 = re * re;
     auto isDirichletCandidate = [&](std::size_t i) { return p.freeSurface[i] != 0; };
     auto carriesPressure = [&](std::size_t i) { return p.type[i] != particleType::dummy; };
@@ -209,10 +180,7 @@ poissonSystem assemble(const particles& p, const neighbourList& list, const kern
     system.values = {system.storage->values(), entries};
     system.rhs.resize(m);
 
-    const scalar coefficient = disc.laplacianCoefficient();
-    const scalar compressibilityTerm = source.compressibility * rho / (dt * dt);
-    const scalar sourceFactor = source.relaxation * rho / (dt * dt);
-    const scalar n0 = disc.numberDensity.n0;
+    const scalar compressibilityTerm = compressibility * rho / (dt * dt);
     forEachParticle(m,
                     [&](std::size_t row)
                     {
@@ -220,11 +188,16 @@ poissonSystem assemble(const particles& p, const neighbourList& list, const kern
                         const std::int64_t begin = system.rowOffsets[row];
                         std::int64_t k = begin + 1;
                         scalar diagonal = compressibilityTerm;
-                        for (const std::int32_t j : list.neighbours(i))
+                        // a_ij of every neighbour, in list order, from the Laplacian model
+                        const auto neighbours = list.neighbours(i);
+                        thread_local std::vector<scalar> pairCoefficient;
+                        pairCoefficient.resize(neighbours.size());
+                        laplacian.pairCoefficients(p, neighbours, i, pairCoefficient.data());
+                        for (std::size_t e = 0; e < neighbours.size(); ++e)
                         {
+                            const std::int32_t j = neighbours[e];
                             if (!couples(i, j)) continue;
-                            const scalar w = kernel::weight((p.position[j] - p.position[i]).norm(), re);
-                            const scalar a = coefficient * w;
+                            const scalar a = pairCoefficient[e];
                             diagonal += a;
                             if (!dirichlet[i] && isUnknown(j))
                             {
@@ -254,20 +227,7 @@ poissonSystem assemble(const particles& p, const neighbourList& list, const kern
                             system.columns[f] = column;
                             system.values[f] = value;
                         }
-                        const scalar densityError = (p.numberDensity[i] - n0) / n0;
-                        if (dirichlet[i])
-                            system.rhs[row] = 0.0;
-                        else if (higherOrder)
-                        {
-                            const scalar div = (*divergence)[i];
-                            system.rhs[row] = -(1.0 + std::abs(densityError)) * rho / dt * div
-                                              + std::abs(dt * div) * rho / (dt * dt) * densityError;
-                        }
-                        else if (mixed)
-                            system.rhs[row] = -(1.0 - source.mixedWeight) * rho / dt * (*divergence)[i]
-                                              + source.mixedWeight * rho / (dt * dt) * densityError;
-                        else
-                            system.rhs[row] = sourceFactor * densityError;
+                        system.rhs[row] = dirichlet[i] ? 0.0 : source.value(p, i, rho, dt);
                     });
     return system;
 }

@@ -8,10 +8,10 @@ Description
     pressure (fluid or wall, not dummy) has a row, in particle order. For a
     particle i that is not a Dirichlet (surface) particle:
 
-        -<lap p>_i + (alpha rho / dt^2) p_i = gamma (rho / dt^2) (n*_i - n0) / n0
+        -<lap p>_i + (alpha rho / dt^2) p_i = b_i
 
-    with the Laplacian of operators/operators.H; alpha is the
-    compressibility [1/Pa], gamma the source relaxation. A Dirichlet particle
+    with the Laplacian <lap p>_i = sum_j a_ij (p_j - p_i) of the case's
+    Laplacian model, alpha the compressibility [1/Pa] and b_i the source. A Dirichlet particle
     has the row p_i = 0, and its neighbours carry its coupling on their
     diagonal only, so the matrix stays symmetric positive definite. Dirichlet
     rows keep the system the same size from step to step while the particles
@@ -23,65 +23,30 @@ Description
     particle of least number density (lowest id on a tie) as a Dirichlet
     reference, p = 0, and the count is reported.
 
-    This header holds no Trilinos types: the solve is in pressureSolver.
-
-    Usage (system/mpsSchemes)
-        pressurePoisson:
-          source: numberDensity        # numberDensity | mixed | higherOrder
-          relaxation: 0.2              # gamma of the numberDensity source [-]
-          mixedWeight: 0.01            # weight of n* in the mixed source [-]
-          compressibility: 0.45e-9     # alpha [1/Pa]
-          clipNegativePressure: true
+    The coefficients come from the Laplacian model (laplacianModel), the
+    source from the source model (ppeSource). This header holds no Trilinos
+    types: the solve is in pressureSolver.
 \*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "core/particles.H"
-#include "kernel/discretisation.H"
 
 #include <cstddef>
 #include <memory>
 
 namespace mps
 {
-class dictionary;
+class laplacianModel;
 class neighbourList;
+class ppeSource;
 } // namespace mps
 
 namespace mps::pressure
 {
 
-struct sourceSettings
-{
-    //- numberDensity: gamma rho/dt^2 (n* - n0)/n0 (Koshizuka & Oka 1996, relaxed);
-    //  mixed: -(1 - g) rho/dt <div u*> + g rho/dt^2 (n* - n0)/n0 (Tanaka & Masunaga 2010);
-    //  higherOrder: -(1 + |e|) rho/dt <div u*>_HS + |dt <div u*>_HS| rho/dt^2 e, e = (n* - n0)/n0,
-    //  with the divergence from the rate of change of n (operators::numberDensityRateDivergence):
-    //  the higher-order source (Khayyer & Gotoh 2009) with the error-compensating terms of
-    //  Khayyer & Gotoh 2011 (doi:10.1016/j.jcp.2011.01.009), whose weights grow with the errors
-    enum class sourceType
-    {
-        numberDensity,
-        mixed,
-        higherOrder
-    };
-    bool usesDivergence() const { return type != sourceType::numberDensity; }
-    sourceType type = sourceType::numberDensity;
-    //- Weight g of the number-density part of the mixed source [-]
-    scalar mixedWeight = 0.01;
-    //- Source relaxation gamma [-]
-    scalar relaxation = 0.2;
-    //- Compressibility alpha [1/Pa]
-    scalar compressibility = 0.45e-9;
-    //- Set negative pressures to zero after the solve
-    bool clipNegativePressure = true;
-
-    static sourceSettings read(const dictionary& schemes);
-};
-
 //- A contiguous array owned elsewhere (std::span, which the C++17 translation unit of the
 //  pressure solver cannot use)
-template <class T>
-struct entryArray
+template <class T> struct entryArray
 {
     T* first = nullptr;
     std::size_t count = 0;
@@ -126,12 +91,11 @@ struct poissonSystem
     std::size_t unknowns() const;
 };
 
-//- Assemble from p.numberDensity (n*) and p.freeSurface
-//  (mixed source: divergence holds <div u*> of every particle; higherOrder: <div u*>_HS)
-//  into storage (plain vectors when null)
-poissonSystem assemble(const particles& p, const neighbourList& list, const kernel::discretisation& disc,
-                       const sourceSettings& source, scalar rho, scalar dt,
-                       const std::vector<scalar>* divergence = nullptr,
+//- Assemble from p.freeSurface (the Dirichlet particles) with the coefficients of laplacian and the
+//  right-hand side of source (prepared for this step), alpha the compressibility [1/Pa], into
+//  storage (plain vectors when null)
+poissonSystem assemble(const particles& p, const neighbourList& list, const laplacianModel& laplacian,
+                       const ppeSource& source, scalar compressibility, scalar rho, scalar dt,
                        std::shared_ptr<entryStorage> storage = nullptr);
 
 } // namespace mps::pressure

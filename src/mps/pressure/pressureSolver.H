@@ -40,10 +40,15 @@ Description
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "pressure/poissonSystem.H"
+#include "pressure/linearSolver.H"
 
 #include <memory>
 #include <string>
+
+namespace mps
+{
+class dictionary;
+}
 
 namespace mps::pressure
 {
@@ -61,41 +66,17 @@ private:
     std::unique_ptr<impl> impl_;
 };
 
-struct solveResult
-{
-    //- |b - A x0| / |b| for the warm start x0
-    scalar initialResidual = 0.0;
-    //- |b - A x| / |b| of the returned x (computed, not estimated)
-    scalar finalResidual = 0.0;
-    int iterations = 0;
-    bool converged = true;
-    //- Solves the preconditioner had served before this one (0: built for this solve)
-    int preconditionerAge = 0;
-    //- A kept preconditioner failed to converge and was built again for this solve
-    bool preconditionerRebuilt = false;
-    //- Wall time of matrix set-up + preconditioner construction, and of the Krylov solve [s]
-    double setupSeconds = 0.0;
-    double solveSeconds = 0.0;
-};
-
-class pressureSolver
+class pressureSolver : public linearSolver
 {
 public:
     //- Read `solvers.p` of system/mpsSolution
     explicit pressureSolver(const dictionary& solution);
-    ~pressureSolver();
+    ~pressureSolver() override;
 
-    //- Storage for assemble() in the arrays the Trilinos matrix keeps: a system assembled into it
-    //  is solved without a copy of its entries
-    std::shared_ptr<entryStorage> newEntryStorage() const;
-
-    //- Solve; x holds the warm start on entry and the solution on return
-    solveResult solve(const poissonSystem& system, std::vector<scalar>& x);
-
-    //- One-line description for the log ("CG + RELAXATION")
-    std::string description() const;
-
-    scalar tolerance() const;
+    std::shared_ptr<entryStorage> newEntryStorage() const override;
+    solveResult solve(const poissonSystem& system, std::vector<scalar>& x) override;
+    std::string description() const override;
+    scalar tolerance() const override;
 
 private:
     struct impl;

@@ -29,8 +29,8 @@ void auxiliaryCell8::markSurfaceLayer(const particles& p, const neighbourList& l
 
 std::string auxiliaryCell8::description() const
 {
-    return freeSurfaceCriterion::description() + "; surface layer by auxiliaryCell8, d_sc = "
-           + std::to_string(cells_.cellSize() / l0_) + " l0";
+    return freeSurfaceCriterion::description()
+           + "; surface layer by auxiliaryCell8, d_sc = " + std::to_string(cells_.cellSize() / l0_) + " l0";
 }
 
 } // namespace mps::freeSurface

@@ -25,9 +25,6 @@ void freeSurfaceCriterion::markFreeSurface(particles& p, scalar n0) const
                     { p.freeSurface[i] = p.type[i] != particleType::dummy && p.numberDensity[i] < threshold; });
 }
 
-std::string freeSurfaceCriterion::description() const
-{
-    return "p = 0 where n* < " + dictionary::text(beta_) + " n0";
-}
+std::string freeSurfaceCriterion::description() const { return "p = 0 where n* < " + dictionary::text(beta_) + " n0"; }
 
 } // namespace mps::freeSurface

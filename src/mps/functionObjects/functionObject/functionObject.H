@@ -56,8 +56,8 @@ class functionObject
 public:
     static constexpr const char* familyName = "function object";
     //- Constructors by type: (name, the entry's dictionary, context)
-    using table = runTimeSelectionTable<functionObject, const std::string&, const dictionary&,
-                                        const functionObjectContext&>;
+    using table =
+        runTimeSelectionTable<functionObject, const std::string&, const dictionary&, const functionObjectContext&>;
 
     functionObject(const std::string& name, const dictionary& d);
     virtual ~functionObject() = default;

@@ -14,8 +14,7 @@ namespace
 const functionObject::table::add<incompressibility> registration("incompressibility");
 }
 
-incompressibility::incompressibility(const std::string& name, const dictionary& d,
-                                     const functionObjectContext& context)
+incompressibility::incompressibility(const std::string& name, const dictionary& d, const functionObjectContext& context)
     : functionObject(name, d), n0_(context.n0)
 {
     if (!(n0_ > 0.0)) throw std::logic_error("incompressibility: the context has no number density n0");

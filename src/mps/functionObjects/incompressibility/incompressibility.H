@@ -24,8 +24,8 @@ Description
           writeInterval: 10
 
     Columns: Time [s], mean and max |n* - n0|/n0 [-], interior particles [-],
-    V / V0 - 1 [-]; the row of the starting state is NaN (no n* yet). The start count N0 is kept in uniform/functionObjects for
-    restarts.
+    V / V0 - 1 [-]; the row of the starting state is NaN (no n* yet). The start count N0 is kept in
+uniform/functionObjects for restarts.
 \*---------------------------------------------------------------------------*/
 #pragma once
 

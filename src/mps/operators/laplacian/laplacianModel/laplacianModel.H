@@ -1,0 +1,134 @@
+/*---------------------------------------------------------------------------*\
+Class
+    mps::laplacianModel
+
+Description
+    The Laplacian of the particle method, the family of `laplacian.type` in
+    system/mpsSchemes: one definition that both the viscous term and the
+    pressure Poisson matrix use. A Laplacian is a sum over pairs,
+
+        <lap phi>_i = sum_{j != i} a_ij (phi_j - phi_i),
+
+    over the neighbours that carry a value (fluid and wall; dummy particles
+    take part in the number density only) within the Laplacian radius
+    (radii.laplacian). The PPE matrix takes its rows from the same a_ij
+    (pairCoefficients), the viscosity from apply().
+
+    pairwiseLaplacian<Model> writes both loops for a model whose
+    coefficient is c w(r_ij): the model gives c and w.
+
+    Usage (system/mpsSchemes)
+        laplacian:
+          type: standard      # a registered model (mpsOvertoppingFoam -listModels)
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "core/particles.H"
+#include "io/runTimeSelectionTable.H"
+#include "kernel/discretisation.H"
+#include "neighbour/neighbourList.H"
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace mps
+{
+
+class laplacianModel
+{
+public:
+    static constexpr const char* familyName = "Laplacian";
+    //- Constructors by name: (the laplacian dictionary, the radii and lattice constants)
+    using table = runTimeSelectionTable<laplacianModel, const dictionary&, const kernel::discretisation&>;
+
+    //- The model of the `laplacian` entry of system/mpsSchemes (default standard)
+    static std::unique_ptr<laplacianModel> New(const dictionary& schemes, const kernel::discretisation& disc);
+
+    virtual ~laplacianModel() = default;
+
+    //- <lap phi> of every particle that is not dummy (dummies: zero)
+    virtual void apply(const particles& p, const neighbourList& list, const std::vector<scalar>& phi,
+                       std::vector<scalar>& result) const = 0;
+    virtual void apply(const particles& p, const neighbourList& list, const std::vector<vector>& phi,
+                       std::vector<vector>& result) const = 0;
+
+    //- a_ij of particle i for each of its neighbours, in list order, into a (room for all of them);
+    //  zero for a neighbour that does not couple (a dummy, beyond the radius, at r = 0)
+    virtual void pairCoefficients(const particles& p, std::span<const std::int32_t> neighbours, std::size_t i,
+                                  scalar* a) const = 0;
+
+    //- Radius within which particles couple [m]
+    virtual scalar radius() const = 0;
+
+    virtual std::string description() const = 0;
+};
+
+//- The loops of a Laplacian with a_ij = c w(r_ij): Model provides `scalar weight(scalar r) const`
+//  (zero outside the radius) and `scalar coefficient() const` (c)
+template <class Model> class pairwiseLaplacian : public laplacianModel
+{
+public:
+    void apply(const particles& p, const neighbourList& list, const std::vector<scalar>& phi,
+               std::vector<scalar>& result) const override
+    {
+        sum(p, list, phi, result);
+    }
+    void apply(const particles& p, const neighbourList& list, const std::vector<vector>& phi,
+               std::vector<vector>& result) const override
+    {
+        sum(p, list, phi, result);
+    }
+
+    void pairCoefficients(const particles& p, std::span<const std::int32_t> neighbours, std::size_t i,
+                          scalar* a) const override
+    {
+        const Model& model = static_cast<const Model&>(*this);
+        const scalar c = model.coefficient();
+        for (std::size_t k = 0; k < neighbours.size(); ++k)
+        {
+            const std::int32_t j = neighbours[k];
+            a[k] = p.type[j] == particleType::dummy ? 0.0 : c * model.weight((p.position[j] - p.position[i]).norm());
+        }
+    }
+
+private:
+    template <class Value>
+    void sum(const particles& p, const neighbourList& list, const std::vector<Value>& phi,
+             std::vector<Value>& result) const;
+};
+
+} // namespace mps
+
+#include "core/parallel.H"
+
+template <class Model>
+template <class Value>
+void mps::pairwiseLaplacian<Model>::sum(const particles& p, const neighbourList& list, const std::vector<Value>& phi,
+                                        std::vector<Value>& result) const
+{
+    const Model& model = static_cast<const Model&>(*this);
+    Value zero;
+    if constexpr (std::is_same_v<Value, scalar>)
+        zero = 0.0;
+    else
+        zero = Value::Zero();
+    result.assign(p.size(), zero);
+    // c sum_j w_ij (phi_j - phi_i): the coefficient outside the sum, as the matrix has it
+    const scalar c = model.coefficient();
+    forEachParticle(p.size(),
+                    [&](std::size_t i)
+                    {
+                        if (p.type[i] == particleType::dummy) return;
+                        Value total = zero;
+                        for (const std::int32_t j : list.neighbours(i))
+                        {
+                            if (p.type[j] != particleType::dummy)
+                                total += (phi[j] - phi[i]) * model.weight((p.position[j] - p.position[i]).norm());
+                        }
+                        result[i] = c * total;
+                    });
+}

@@ -1,0 +1,58 @@
+/*---------------------------------------------------------------------------*\
+Class
+    mps::pressure::linearSolver
+
+Description
+    What the pressure projection needs of a solver of its Poisson system:
+    the interface that keeps the Trilinos solve (pressureSolver, the one
+    translation unit with Trilinos headers) out of the rest of the library.
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "pressure/poissonSystem.H"
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mps::pressure
+{
+
+struct solveResult
+{
+    //- |b - A x0| / |b| for the warm start x0
+    scalar initialResidual = 0.0;
+    //- |b - A x| / |b| of the returned x (computed, not estimated)
+    scalar finalResidual = 0.0;
+    int iterations = 0;
+    bool converged = true;
+    //- Solves the preconditioner had served before this one (0: built for this solve)
+    int preconditionerAge = 0;
+    //- A kept preconditioner failed to converge and was built again for this solve
+    bool preconditionerRebuilt = false;
+    //- Wall time of matrix set-up + preconditioner construction, and of the Krylov solve [s]
+    double setupSeconds = 0.0;
+    double solveSeconds = 0.0;
+};
+
+class linearSolver
+{
+public:
+    virtual ~linearSolver() = default;
+
+    //- Storage for assemble() in the arrays the solver's matrix keeps: a system assembled into it
+    //  is solved without a copy of its entries (null: plain vectors)
+    virtual std::shared_ptr<entryStorage> newEntryStorage() const = 0;
+
+    //- Solve; x holds the warm start on entry and the solution on return. Throws
+    //  std::runtime_error on a breakdown
+    virtual solveResult solve(const poissonSystem& system, std::vector<scalar>& x) = 0;
+
+    //- One-line description for the log ("CG + RELAXATION")
+    virtual std::string description() const = 0;
+
+    //- Relative residual the solve aims at [-]
+    virtual scalar tolerance() const = 0;
+};
+
+} // namespace mps::pressure

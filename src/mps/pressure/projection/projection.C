@@ -1,0 +1,138 @@
+#include "pressure/projection/projection.H"
+
+#include "core/blowUp.H"
+#include "core/parallel.H"
+#include "core/phaseTimers.H"
+#include "freeSurface/freeSurfaceCriterion/freeSurfaceCriterion.H"
+#include "io/dictionary.H"
+#include "neighbour/neighbourList.H"
+#include "operators/laplacian/laplacianModel/laplacianModel.H"
+#include "operators/operators.H"
+#include "pressure/gradient/pressureGradient/pressureGradient.H"
+#include "pressure/source/ppeSource/ppeSource.H"
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+namespace mps::pressure
+{
+
+projection::projection(const dictionary& schemes, const kernel::discretisation& disc, const laplacianModel& laplacian,
+                       const freeSurface::freeSurfaceCriterion& criterion, std::unique_ptr<linearSolver> solver,
+                       scalar rho)
+    : disc_(disc), laplacian_(laplacian), criterion_(criterion), solver_(std::move(solver)), rho_(rho)
+{
+    const dictionary dict = schemes.subDictOrEmpty("pressurePoisson");
+    source_ = ppeSource::New(dict, disc);
+    compressibility_ = dict.getOrDefault<double>("compressibility", 0.45e-9);
+    clipNegativePressure_ = dict.getOrDefault<bool>("clipNegativePressure", true);
+    if (!(compressibility_ >= 0.0 && std::isfinite(compressibility_)))
+        dict.fail("compressibility", "keyword 'compressibility': expected a value >= 0 [1/Pa]");
+    dict.checkUnknownKeys();
+    gradient_ = pressureGradient::New(schemes, disc);
+}
+
+projection::~projection() = default;
+
+void projection::apply(particles& p, const neighbourList& nearList, const neighbourList& list, scalar dt, scalar time,
+                       phaseTimers& timers)
+{
+    {
+        phaseTimers::scope timer(timers, phaseTimers::operators);
+        operators::numberDensity(p, nearList, disc_.reNumberDensity, p.numberDensity);
+    }
+    {
+        phaseTimers::scope timer(timers, phaseTimers::freeSurface);
+        criterion_.markFreeSurface(p, disc_.numberDensity.n0);
+    }
+    {
+        phaseTimers::scope timer(timers, phaseTimers::assembly);
+        source_->prepare(p, nearList);
+    }
+    solve(p, list, dt, time, timers);
+    phaseTimers::scope timer(timers, phaseTimers::correction);
+    correct(p, nearList, dt);
+}
+
+void projection::solve(particles& p, const neighbourList& list, scalar dt, scalar time, phaseTimers& timers)
+{
+    poissonSystem system;
+    {
+        phaseTimers::scope timer(timers, phaseTimers::assembly);
+        system = assemble(p, list, laplacian_, *source_, compressibility_, rho_, dt, solver_->newEntryStorage());
+    }
+
+    // Warm start from the previous pressure.
+    std::vector<scalar> x(system.size());
+    for (std::size_t r = 0; r < system.size(); ++r) x[r] = system.dirichlet[r] ? 0.0 : p.pressure[system.particleOf[r]];
+    solveResult result;
+    try
+    {
+        result = solver_->solve(system, x);
+    }
+    catch (const std::runtime_error& e)
+    {
+        std::ostringstream os;
+        os << "the pressure solve failed at time " << time << " (" << system.unknowns() << " unknowns): " << e.what();
+        throw blowUp(os.str());
+    }
+    timers.add(phaseTimers::preconditioner, result.setupSeconds);
+    timers.add(phaseTimers::solve, result.solveSeconds);
+
+    std::fill(p.pressure.begin(), p.pressure.end(), 0.0);
+    for (std::size_t r = 0; r < system.size(); ++r)
+    {
+        // Dirichlet rows are p = 0 exactly, not to the solver's tolerance.
+        const scalar value = system.dirichlet[r] ? 0.0 : x[r];
+        p.pressure[system.particleOf[r]] = clipNegativePressure_ ? std::max(value, 0.0) : value;
+    }
+
+    statistics_.iterations += result.iterations;
+    statistics_.maxIterations = std::max(statistics_.maxIterations, result.iterations);
+    std::cout << "Belos " << solver_->description() << ":  Solving for p, Initial residual = " << result.initialResidual
+              << ", Final residual = " << result.finalResidual << ", No Iterations " << result.iterations;
+    if (result.preconditionerAge > 0) std::cout << " (preconditioner of " << result.preconditionerAge << " steps ago)";
+    if (result.preconditionerRebuilt) std::cout << " (kept preconditioner failed; built a new one)";
+    std::cout << "\n";
+    if (system.referencedClusters > 0)
+    {
+        std::cout << "    " << system.referencedClusters
+                  << " cluster(s) without a free-surface particle: pressure referenced to p = 0 at one particle\n";
+        if (!source_->keepsEnclosedWaterAtRest() && !warnedEnclosedWater_)
+        {
+            // Measured: a tank sealed on every side gains kinetic energy without bound under the
+            // number-density source, and stays at rest under the mixed one (doc/stability.md).
+            std::cout << "--> warning: water enclosed with no free surface is unstable under the number-density\n"
+                         "    source of the PPE (its kinetic energy grows); set pressurePoisson.source: mixed in\n"
+                         "    system/mpsSchemes (doc/stability.md). Said once.\n";
+            warnedEnclosedWater_ = true;
+        }
+    }
+    if (!result.converged)
+    {
+        ++statistics_.notConverged;
+        std::cout << "--> PPE not converged at time " << time << ": final residual " << result.finalResidual
+                  << " > tolerance " << solver_->tolerance() << " after " << result.iterations
+                  << " iterations (raise maxIter or change the preconditioner in system/mpsSolution)\n";
+    }
+}
+
+void projection::correct(particles& p, const neighbourList& nearList, scalar dt) const
+{
+    // u' = -(dt/rho) <grad p>,  u = u* + u',  r = r* + dt u'
+    std::vector<vector> gradP;
+    gradient_->apply(p, nearList, p.pressure, gradP);
+    const scalar factor = -dt / rho_;
+    forEachParticle(p.size(),
+                    [&](std::size_t i)
+                    {
+                        if (p.type[i] != particleType::fluid) return;
+                        const vector du = factor * gradP[i];
+                        p.velocity[i] += du;
+                        p.position[i] += dt * du;
+                    });
+}
+
+} // namespace mps::pressure

@@ -1,0 +1,97 @@
+/*---------------------------------------------------------------------------*\
+Class
+    mps::pressure::projection
+
+Description
+    The pressure step of MPS (Koshizuka & Oka 1996), in one object: from the
+    predicted state (positions r*, velocities u*)
+
+        1. the number density n* and the free-surface particles (the
+           criterion's delta0: the Dirichlet set, p = 0);
+        2. the pressure Poisson equation, its matrix from the Laplacian model
+           and its source from the source model (poissonSystem);
+        3. the solve (a linearSolver: Belos and Ifpack2/MueLu), warm-started
+           from the last pressure, negative pressures clipped when asked;
+        4. the correction u = u* + u', r = r* + dt u', u' = -(dt/rho) <grad p>
+           with the pressure-gradient model.
+
+    Usage (system/mpsSchemes)
+        pressurePoisson:
+          source: numberDensity        # the source model (ppeSource) and its entries
+          compressibility: 0.45e-9     # alpha [1/Pa]: alpha rho/dt^2 p added to -lap p
+          clipNegativePressure: true   # negative pressures set to 0 after the solve
+        gradient:
+          type: minimumPressure        # the pressure-gradient model
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "core/particles.H"
+#include "kernel/discretisation.H"
+#include "pressure/linearSolver.H"
+
+#include <memory>
+#include <string>
+
+namespace mps
+{
+class dictionary;
+class laplacianModel;
+class neighbourList;
+class phaseTimers;
+class ppeSource;
+class pressureGradient;
+namespace freeSurface
+{
+class freeSurfaceCriterion;
+}
+} // namespace mps
+
+namespace mps::pressure
+{
+
+class projection
+{
+public:
+    //- The solves of the run so far
+    struct statistics
+    {
+        long iterations = 0;
+        int maxIterations = 0;
+        long notConverged = 0;
+    };
+
+    //- Reads `pressurePoisson` and `gradient` of system/mpsSchemes; the Laplacian and the
+    //  criterion are the solver's (shared with the viscosity and the surface layer)
+    projection(const dictionary& schemes, const kernel::discretisation& disc, const laplacianModel& laplacian,
+               const freeSurface::freeSurfaceCriterion& criterion, std::unique_ptr<linearSolver> solver, scalar rho);
+    ~projection();
+
+    //- The pressure step at r*, u* over dt to `time`: p.numberDensity, p.freeSurface and
+    //  p.pressure of the step, velocities and positions of fluid particles corrected. nearList
+    //  reaches the number-density and gradient radii, list the Laplacian's. Throws blowUp when
+    //  the solve breaks down.
+    void apply(particles& p, const neighbourList& nearList, const neighbourList& list, scalar dt, scalar time,
+               phaseTimers& timers);
+
+    const statistics& solves() const { return statistics_; }
+    const linearSolver& solver() const { return *solver_; }
+
+private:
+    void solve(particles& p, const neighbourList& list, scalar dt, scalar time, phaseTimers& timers);
+    void correct(particles& p, const neighbourList& nearList, scalar dt) const;
+
+    kernel::discretisation disc_;
+    const laplacianModel& laplacian_;
+    const freeSurface::freeSurfaceCriterion& criterion_;
+    std::unique_ptr<ppeSource> source_;
+    std::unique_ptr<pressureGradient> gradient_;
+    std::unique_ptr<linearSolver> solver_;
+    scalar rho_;
+    //- alpha [1/Pa]
+    scalar compressibility_;
+    bool clipNegativePressure_;
+    statistics statistics_;
+    bool warnedEnclosedWater_ = false;
+};
+
+} // namespace mps::pressure

@@ -1,0 +1,26 @@
+#include "pressure/source/mixed/mixed.H"
+
+#include "operators/operators.H"
+
+namespace mps::ppeSources
+{
+
+namespace
+{
+const ppeSource::table::add<mixed> registration("mixed");
+}
+
+mixed::mixed(const dictionary& dict, const kernel::discretisation& disc)
+    : ppeSource(disc), weight_(dict.getOrDefault<double>("mixedWeight", 0.01)), gradientRadius_(disc.reGradient),
+      gradientN0_(disc.gradient.n0)
+{
+    if (!(weight_ >= 0.0 && weight_ <= 1.0))
+        dict.fail("mixedWeight", "keyword 'mixedWeight': expected a value in [0, 1]");
+}
+
+void mixed::prepare(const particles& p, const neighbourList& list)
+{
+    operators::divergence(p, list, p.velocity, gradientRadius_, gradientN0_, divergence_);
+}
+
+} // namespace mps::ppeSources

@@ -1,0 +1,49 @@
+/*---------------------------------------------------------------------------*\
+Class
+    mps::ppeSources::mixed
+
+Description
+    The mixed source of Tanaka & Masunaga (2010, J. Comput. Phys. 229):
+    the velocity divergence with a weak number-density term,
+
+        b_i = -(1 - g) (rho / dt) <div u*>_i + g (rho / dt^2) (n*_i - n0) / n0,
+
+    <div u*> the MPS divergence over the gradient radius (operators.H).
+    Keeps water enclosed with no free surface at rest (doc/stability.md);
+    experimental elsewhere (doc/userGuide.md).
+
+    Usage (system/mpsSchemes)
+        pressurePoisson:
+          source: mixed
+          mixedWeight: 0.01    # g, in [0, 1]
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "pressure/source/ppeSource/ppeSource.H"
+
+#include <vector>
+
+namespace mps::ppeSources
+{
+
+class mixed : public ppeSource
+{
+public:
+    mixed(const dictionary& dict, const kernel::discretisation& disc);
+
+    void prepare(const particles& p, const neighbourList& list) override;
+    scalar value(const particles& p, std::size_t i, scalar rho, scalar dt) const override
+    {
+        return -(1.0 - weight_) * rho / dt * divergence_[i] + weight_ * rho / (dt * dt) * densityError(p, i);
+    }
+
+private:
+    //- g [-]
+    scalar weight_;
+    scalar gradientRadius_;
+    scalar gradientN0_;
+    //- <div u*> of every particle [1/s]
+    std::vector<scalar> divergence_;
+};
+
+} // namespace mps::ppeSources
