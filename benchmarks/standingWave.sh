@@ -68,7 +68,7 @@ want tutorial && variant tutorial 0.02 "" ""
 want stillWater && variant stillWater 0 "" ""
 want maxDeltaT5e-4 && variant maxDeltaT5e-4 0.02 "" 's/^maxDeltaT:.*/maxDeltaT: 5e-4/'
 want maxDeltaT2.5e-4 && variant maxDeltaT2.5e-4 0.02 "" 's/^maxDeltaT:.*/maxDeltaT: 2.5e-4/'
-want noCollision && variant noCollision 0.02 's/type: koshizuka/type: none/' ""
+want noCollision && variant noCollision 0.02 's/type: collision/type: none/' ""
 want beta0.93 && variant beta0.93 0.02 's/beta: 0.97/beta: 0.93/' ""
 want relaxation0.05 && variant relaxation0.05 0.02 's/relaxation: 0.2 /relaxation: 0.05 /' ""
 want negativePressureKept && variant negativePressureKept 0.02 's/clipNegativePressure: true/clipNegativePressure: false/' ""
@@ -79,7 +79,7 @@ want plainGradientCollision0.85-relaxation0.05 && variant plainGradientCollision
 want plainGradient && variant plainGradient 0.02 's/type: minimumPressure/type: plain/' ""
 # Still water: where the kinetic energy and the rise of K + P come from
 want stillWater-beta0.90 && variant stillWater-beta0.90 0 's/beta: 0.97/beta: 0.90/' ""
-want stillWater-noCollision && variant stillWater-noCollision 0 's/type: koshizuka/type: none/' ""
+want stillWater-noCollision && variant stillWater-noCollision 0 's/type: collision/type: none/' ""
 want stillWater-relaxation0.05 && variant stillWater-relaxation0.05 0 's/relaxation: 0.2 /relaxation: 0.05 /' ""
 want stillWater-negativePressureKept && variant stillWater-negativePressureKept 0 's/clipNegativePressure: true/clipNegativePressure: false/' ""
 want stillWater-maxDeltaT2.5e-4 && variant stillWater-maxDeltaT2.5e-4 0 "" 's/^maxDeltaT:.*/maxDeltaT: 2.5e-4/'

@@ -43,7 +43,7 @@ want() { [ ${#names[@]} -eq 0 ] || [[ " ${names[*]} " == *" $1 "* ]]; }
 names=("$@")
 want tutorial && variant tutorial "" "" ""
 want beta0.93 && variant beta0.93 's/beta: 0.97/beta: 0.93/' "" ""
-want noCollision && variant noCollision 's/type: koshizuka/type: none/' "" ""
+want noCollision && variant noCollision 's/type: collision/type: none/' "" ""
 want maxDeltaT5e-4 && variant maxDeltaT5e-4 "" 's/^maxDeltaT:.*/maxDeltaT: 5e-4/' ""
 want maxDeltaT2.5e-4 && variant maxDeltaT2.5e-4 "" 's/^maxDeltaT:.*/maxDeltaT: 2.5e-4/' ""
 want l0=5mm && variant l0=5mm "" "" 's/particleSpacing: 0.01 /particleSpacing: 0.005 /'

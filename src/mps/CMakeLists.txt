@@ -19,7 +19,8 @@ add_library(mpsCore
   surfaceTension/surfaceTensionModel/surfaceTensionModel.C
   surfaceTension/nomura/nomura.C
   surfaceTension/circleFit/circleFit.C
-  boundary/collision/collision.C
+  regularisation/particleRegularisation/particleRegularisation.C
+  regularisation/collision/collision.C
   boundary/waveMaker/waveTheory.C
   boundary/waveMaker/waveMaker.C
   boundary/dampingZone/dampingZone.C

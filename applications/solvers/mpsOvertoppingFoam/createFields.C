@@ -61,7 +61,7 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
     fs.checkUnknownKeys();
     surfaceTension_ = surfaceTensionModel::New(schemes, {props_.sigma, disc_.l0, freeSurface_->hasOwnLayer()});
     particles_.enableSurfaceFields(freeSurface_->hasOwnLayer(), surfaceTension_ != nullptr, spray_ != nullptr);
-    collision_ = collision::New(schemes, disc_.l0);
+    regularisation_ = particleRegularisation::New(schemes, disc_.l0);
     projection_ = std::make_unique<pressure::projection>(
         schemes, disc_, *laplacian_, *freeSurface_,
         std::make_unique<pressure::pressureSolver>(dictionary::read(caseDir_, "system/mpsSolution")), props_.rho);

@@ -9,7 +9,7 @@ Description
         setDeltaT.C          the time step from its stability limits and the write times, and
                              the acceleration of the step taken, which limits the next
         surfaceLayer.C       surface layer and surface tension at the start of a step
-        predictor.C          explicit viscosity, gravity and surface tension, u* and r*, collisions
+        predictor.C          explicit viscosity, gravity and surface tension, u* and r*, regularisation
         pressureCorrector.C  the pressure step (pressure::projection): n*, free surface, PPE,
                              solve, u = u* - dt/rho grad p, r = r* + dt u'
         checkParticles.C     NaN and escape diagnosis; removal of water leaving an open domain
@@ -18,7 +18,6 @@ Description
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "boundary/collision/collision.H"
 #include "boundary/dampingZone/dampingZone.H"
 #include "boundary/waveMaker/waveMaker.H"
 #include "core/blowUp.H"
@@ -35,6 +34,7 @@ Description
 #include "operators/operators.H"
 #include "pressure/pressureSolver.H"
 #include "pressure/projection/projection.H"
+#include "regularisation/particleRegularisation/particleRegularisation.H"
 #include "surfaceTension/surfaceTensionModel/surfaceTensionModel.H"
 #include "time/timeControl.H"
 
@@ -105,7 +105,8 @@ private:
     std::unique_ptr<mps::surfaceTensionModel> surfaceTension_;
     //- The particles the surface-tension force acts on
     std::vector<std::uint8_t> tensionCarriers_;
-    std::unique_ptr<mps::collision> collision_;
+    //- Null for none
+    std::unique_ptr<mps::particleRegularisation> regularisation_;
     //- Wave maker and absorption of constant/waveProperties; null when the case has none
     std::unique_ptr<mps::waveMaker> waveMaker_;
     std::unique_ptr<mps::dampingZone> dampingZone_;

@@ -16,7 +16,7 @@ void mpsSolver::updateNeighbours(bool reorder)
         particles_.permute(neighbourList::sortByCell(particles_.position, particles_.id, radius));
     }
     const scalar nearRadius =
-        std::max({disc_.reNumberDensity, disc_.reGradient, collision_ ? collision_->distance() : 0.0}) + skin_;
+        std::max({disc_.reNumberDensity, disc_.reGradient, regularisation_ ? regularisation_->reach() : 0.0}) + skin_;
     if (nearRadius < radius)
         list_.build(particles_.position, radius, nearList_, nearRadius);
     else
@@ -70,10 +70,10 @@ void mpsSolver::predictor()
                             particles_.position[i] += dt * particles_.velocity[i];
                         });
     }
-    if (collision_)
+    if (regularisation_)
     {
         phaseTimers::scope timer(timers_, phaseTimers::explicitTerms);
-        collision_->apply(particles_, nearList(), deltaT_);
+        regularisation_->apply(particles_, nearList(), deltaT_);
     }
 
     // The Verlet list stays valid while no particle has moved more than skin/2.

@@ -1,25 +1,24 @@
-#include "boundary/collision/collision.H"
+#include "regularisation/collision/collision.H"
+
+#include "neighbour/neighbourList.H"
 
 #include "core/parallel.H"
 #include "io/dictionary.H"
 
 #include <numeric>
 
-namespace mps
+namespace mps::regularisations
 {
 
-std::unique_ptr<collision> collision::New(const dictionary& schemes, scalar l0)
+namespace
 {
-    const dictionary dict = schemes.subDictOrEmpty("collision");
-    const std::string type = dict.getChoice("type", {"koshizuka", "none"}, "koshizuka");
-    // The coefficients are read either way, so that switching the model off is a one-word edit.
+const particleRegularisation::table::add<collision> registration("collision");
+}
+
+collision::collision(const dictionary& dict, scalar l0)
+{
     const scalar distance = dict.getOrDefault<double>("distance", 0.5);
     const scalar restitution = dict.getOrDefault<double>("restitution", 0.2);
-    if (type == "none")
-    {
-        dict.checkUnknownKeys();
-        return nullptr;
-    }
     if (!(distance > 0.0 && distance < 1.0))
     {
         dict.fail("distance", "keyword 'distance': expected a value in (0, 1) l0");
@@ -28,8 +27,13 @@ std::unique_ptr<collision> collision::New(const dictionary& schemes, scalar l0)
     {
         dict.fail("restitution", "keyword 'restitution': expected a value in [0, 1]");
     }
-    dict.checkUnknownKeys();
-    return std::make_unique<collision>(distance * l0, restitution);
+    distance_ = distance * l0;
+    restitution_ = restitution;
+}
+
+std::string collision::description() const
+{
+    return "collision, distance " + dictionary::text(distance_) + " m, restitution " + dictionary::text(restitution_);
 }
 
 std::size_t collision::apply(particles& p, const neighbourList& list, scalar dt) const
@@ -80,4 +84,4 @@ std::size_t collision::apply(particles& p, const neighbourList& list, scalar dt)
     return std::accumulate(collided.begin(), collided.end(), std::size_t(0));
 }
 
-} // namespace mps
+} // namespace mps::regularisations

@@ -1,6 +1,6 @@
 /*---------------------------------------------------------------------------*\
 Class
-    mps::collision
+    mps::regularisations::collision
 
 Description
     The MPS collision model (Koshizuka, Tamako & Oka 1995; as in Lee et al.
@@ -12,38 +12,35 @@ Description
     the changes after it, so the result depends neither on the loop order nor
     on the number of threads.
 
+    It removes most of the approaching kinetic energy of every pair it
+    touches at restitution 0.2: a damper as much as a stabiliser
+    (doc/waves.md).
+
     Usage (system/mpsSchemes)
-        collision:
-          type: koshizuka      # or none
-          distance: 0.5        # [l0]
-          restitution: 0.2     # [-]
+        regularisation:
+          type: collision
+          distance: 0.5        # [l0], in (0, 1)
+          restitution: 0.2     # e [-], in [0, 1]
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "core/particles.H"
-#include "neighbour/neighbourList.H"
+#include "regularisation/particleRegularisation/particleRegularisation.H"
 
-#include <memory>
-
-namespace mps
+namespace mps::regularisations
 {
 
-class dictionary;
-
-class collision
+class collision : public particleRegularisation
 {
 public:
+    collision(const dictionary& dict, scalar l0);
     collision(scalar distance, scalar restitution) : distance_(distance), restitution_(restitution) {}
 
-    //- Nothing when the case sets `type: none`
-    static std::unique_ptr<collision> New(const dictionary& schemes, scalar l0);
+    std::size_t apply(particles& p, const neighbourList& list, scalar dt) const override;
 
-    //- Correct velocities and positions of colliding fluid particles over dt;
-    //  returns the number of fluid particles that collided
-    std::size_t apply(particles& p, const neighbourList& list, scalar dt) const;
+    //- The collision distance [m]
+    scalar reach() const override { return distance_; }
 
-    //- Collision distance [m]: the list handed to apply() must reach it
-    scalar distance() const { return distance_; }
+    std::string description() const override;
 
 private:
     //- Collision distance [m]
@@ -52,4 +49,4 @@ private:
     scalar restitution_;
 };
 
-} // namespace mps
+} // namespace mps::regularisations

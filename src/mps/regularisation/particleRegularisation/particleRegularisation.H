@@ -1,0 +1,54 @@
+/*---------------------------------------------------------------------------*\
+Class
+    mps::particleRegularisation
+
+Description
+    What keeps the particles from clustering or crossing, the family of
+    `regularisation.type` in system/mpsSchemes: a correction of the
+    velocities and positions of the fluid particles after the explicit
+    predictor (u*, r*), before the pressure step. `none` corrects nothing.
+
+    Usage (system/mpsSchemes)
+        regularisation:
+          type: collision     # none | a registered model (mpsOvertoppingFoam -listModels)
+          ...                 # the entries of the model
+
+    With `type: none` the other entries are kept unread for when the model
+    is switched on again.
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "core/particles.H"
+#include "io/runTimeSelectionTable.H"
+
+#include <memory>
+#include <string>
+
+namespace mps
+{
+
+class neighbourList;
+
+class particleRegularisation
+{
+public:
+    static constexpr const char* familyName = "particle regularisation";
+    //- Constructors by name: (the regularisation dictionary, l0 [m])
+    using table = runTimeSelectionTable<particleRegularisation, const dictionary&, scalar>;
+
+    //- The model of the `regularisation` entry of system/mpsSchemes (default collision); null for none
+    static std::unique_ptr<particleRegularisation> New(const dictionary& schemes, scalar l0);
+
+    virtual ~particleRegularisation() = default;
+
+    //- Correct the velocities and positions of the fluid particles over dt; the list reaches
+    //  reach(). Returns the number of particles corrected.
+    virtual std::size_t apply(particles& p, const neighbourList& list, scalar dt) const = 0;
+
+    //- Distance the list handed to apply() must reach [m]
+    virtual scalar reach() const = 0;
+
+    virtual std::string description() const = 0;
+};
+
+} // namespace mps
