@@ -21,9 +21,15 @@ add_library(mpsCore
   surfaceTension/circleFit/circleFit.C
   regularisation/particleRegularisation/particleRegularisation.C
   regularisation/collision/collision.C
-  boundary/waveMaker/waveTheory.C
-  boundary/waveMaker/waveMaker.C
-  boundary/dampingZone/dampingZone.C
+  boundary/waveMaker/waveTheory/waveTheory.C
+  boundary/waveMaker/paddleSignal/paddleSignal.C
+  boundary/waveMaker/waveMaker/waveMaker.C
+  boundary/waveMaker/piston/piston.C
+  boundary/waveMaker/flap/flap.C
+  boundary/waveMaker/solitary/solitary.C
+  boundary/waveMaker/paddleFile/paddleFile.C
+  boundary/absorption/absorption/absorption.C
+  boundary/absorption/dampingZone/dampingZone.C
   functionObjects/functionObject/functionObject.C
   functionObjects/overtopping/overtopping.C
   functionObjects/waveGauges/waveGauges.C

@@ -1,8 +1,9 @@
 // Wave makers and damping (constant/waveProperties): linear theory against the reference table,
 // the paddle follows its prescribed motion exactly, bad paddle files name the line.
-#include "boundary/dampingZone/dampingZone.H"
-#include "boundary/waveMaker/waveMaker.H"
-#include "boundary/waveMaker/waveTheory.H"
+#include "boundary/absorption/dampingZone/dampingZone.H"
+#include "boundary/waveMaker/paddleFile/paddleFile.H"
+#include "boundary/waveMaker/solitary/solitary.H"
+#include "boundary/waveMaker/waveTheory/waveTheory.H"
 #include "io/dictionary.H"
 #include "testLattice.H"
 
@@ -146,7 +147,7 @@ TEST(waveMaker, pistonFollowsPrescribedMotion)
         "waveProperties");
     particles p = flume();
     const particles rest = p;
-    auto maker = waveMaker::New(d, dir, p, 0.0, g);
+    auto maker = waveMaker::New(d, {dir, p, 0.0, g});
     ASSERT_TRUE(maker);
     for (const double t : {0.25, 1.3, 2.7})
     {
@@ -172,7 +173,7 @@ TEST(waveMaker, pistonFollowsPrescribedMotion)
     EXPECT_NEAR(maker->signal().value(2.25), 0.5 * 0.03 / waveTheory::pistonTransfer(kh), 1e-12);
 
     // A restart from a displaced paddle continues the same motion.
-    auto again = waveMaker::New(d, dir, p, 2.7, g);
+    auto again = waveMaker::New(d, {dir, p, 2.7, g});
     particles q = p;
     again->move(q, 3.1);
     maker->move(p, 3.1);
@@ -187,7 +188,7 @@ TEST(waveMaker, flapRotatesAboutItsHinge)
                                      "waveProperties");
     particles p = flume();
     const particles rest = p;
-    auto maker = waveMaker::New(d, dir, p, 0.0, g);
+    auto maker = waveMaker::New(d, {dir, p, 0.0, g});
     const vector hinge(0.03, 0.0);
     const double t = 0.25; // quarter period: full stroke towards +x
     maker->move(p, t);
@@ -214,7 +215,7 @@ TEST(waveMaker, unknownPaddleRegionIsAnError)
     particles p = flume();
     try
     {
-        waveMaker::New(d, ".", p, 0.0, g);
+        waveMaker::New(d, {".", p, 0.0, g});
         FAIL() << "no error";
     }
     catch (const inputError& e)
@@ -226,7 +227,7 @@ TEST(waveMaker, unknownPaddleRegionIsAnError)
 
 TEST(dampingZone, smoothProfileAndImplicitRelaxation)
 {
-    const dampingZone zone(5.0, 7.0, 10.0);
+    const absorptions::dampingZone zone(5.0, 7.0, 10.0);
     EXPECT_EQ(zone.profile(4.9), 0.0);
     EXPECT_DOUBLE_EQ(zone.profile(6.0), 0.5);
     EXPECT_EQ(zone.profile(8.0), 1.0);

@@ -81,8 +81,8 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
     if (std::filesystem::exists(caseDir_ / "constant/waveProperties"))
     {
         const dictionary waves = dictionary::read(caseDir_, "constant/waveProperties");
-        waveMaker_ = waveMaker::New(waves, caseDir_, particles_, time_, props_.g.norm());
-        dampingZone_ = dampingZone::New(waves);
+        waveMaker_ = waveMaker::New(waves, {caseDir_, particles_, time_, props_.g.norm()});
+        absorption_ = absorption::New(waves);
         waves.checkUnknownKeys();
         if (waveMaker_) waveMaker_->move(particles_, time_);
     }
@@ -119,11 +119,8 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
               << " l0^2\n"
               << "Free surface: " << freeSurface_->description()
               << (spray_ ? "; spray by " + spray_->description() : std::string()) << "\n"
-              << "Wave maker: " << (waveMaker_ ? waveMaker_->description() : std::string("none")) << "\nDamping zone: "
-              << (dampingZone_
-                      ? "x from " + std::to_string(dampingZone_->start()) + " to " + std::to_string(dampingZone_->end())
-                            + " m, strength " + std::to_string(dampingZone_->strength()) + " 1/s"
-                      : std::string("none"))
+              << "Wave maker: " << (waveMaker_ ? waveMaker_->description() : std::string("none"))
+              << "\nAbsorption: " << (absorption_ ? absorption_->description() : std::string("none"))
               << "\nFunction objects:";
     for (const auto& f : functionObjects_)
         std::cout << " " << f->name() << " (" << f->file().lexically_relative(caseDir_).string() << ")";

@@ -18,8 +18,8 @@ Description
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "boundary/dampingZone/dampingZone.H"
-#include "boundary/waveMaker/waveMaker.H"
+#include "boundary/absorption/absorption/absorption.H"
+#include "boundary/waveMaker/waveMaker/waveMaker.H"
 #include "core/blowUp.H"
 #include "core/memoryUsage.H"
 #include "core/phaseTimers.H"
@@ -109,7 +109,7 @@ private:
     std::unique_ptr<mps::particleRegularisation> regularisation_;
     //- Wave maker and absorption of constant/waveProperties; null when the case has none
     std::unique_ptr<mps::waveMaker> waveMaker_;
-    std::unique_ptr<mps::dampingZone> dampingZone_;
+    std::unique_ptr<mps::absorption> absorption_;
     std::vector<std::unique_ptr<mps::functionObject>> functionObjects_;
     std::unique_ptr<mps::pressure::projection> projection_;
     //- Fluid particles that leave the domain box are removed and counted (else: the run stops)

@@ -54,20 +54,20 @@ void mpsSolver::predictor()
                             if (!lapU.empty()) a += props_.nu * lapU[i];
                             if (surfaceTension_) a += particles_.surfaceTension[i];
                             particles_.velocity[i] += dt * a;
-                            if (!dampingZone_) particles_.position[i] += dt * particles_.velocity[i];
+                            if (!absorption_) particles_.position[i] += dt * particles_.velocity[i];
                         });
     }
-    if (dampingZone_)
+    if (absorption_)
     {
-        // A pass of its own, so that its cost shows; u* is damped before r* moves with it.
-        phaseTimers::scope timer(timers_, phaseTimers::dampingZone);
+        // A pass of its own, so that its cost shows; u* is corrected before r* moves with it.
+        phaseTimers::scope timer(timers_, phaseTimers::absorption);
+        absorption_->apply(particles_, deltaT_);
         const scalar dt = deltaT_;
         forEachParticle(particles_.size(),
                         [&](std::size_t i)
                         {
-                            if (particles_.type[i] != particleType::fluid) return;
-                            particles_.velocity[i] *= dampingZone_->factor(particles_.position[i].x(), dt);
-                            particles_.position[i] += dt * particles_.velocity[i];
+                            if (particles_.type[i] == particleType::fluid)
+                                particles_.position[i] += dt * particles_.velocity[i];
                         });
     }
     if (regularisation_)

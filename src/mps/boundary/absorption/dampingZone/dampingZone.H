@@ -1,6 +1,6 @@
 /*---------------------------------------------------------------------------*\
 Class
-    mps::dampingZone
+    mps::absorptions::dampingZone
 
 Description
     Absorption at the far end of a flume: between x = start and x = end the
@@ -14,29 +14,27 @@ Description
     long with strength of a few wave frequencies absorbs most of it.
 
     Usage (constant/waveProperties)
-        dampingZone:
+        absorption:
+          type: dampingZone
           start: 5.0        # [m] where damping begins
           end: 7.0          # [m] where it is full (damping goes on beyond)
           strength: 10      # [1/s]
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "core/types.H"
+#include "boundary/absorption/absorption/absorption.H"
 
-#include <memory>
-
-namespace mps
+namespace mps::absorptions
 {
 
-class dictionary;
-
-class dampingZone
+class dampingZone : public absorption
 {
 public:
+    explicit dampingZone(const dictionary& dict);
     dampingZone(scalar start, scalar end, scalar strength) : start_(start), end_(end), strength_(strength) {}
 
-    //- The zone of constant/waveProperties, or null when the case has none
-    static std::unique_ptr<dampingZone> New(const dictionary& waveProperties);
+    //- u <- factor(x, dt) u for every fluid particle
+    void apply(particles& p, scalar dt) const override;
 
     //- Relative damping rate at x [-], 0 before the zone and 1 at its end and beyond
     scalar profile(scalar x) const;
@@ -44,12 +42,10 @@ public:
     //- What the velocity at x is multiplied by over a step dt
     scalar factor(scalar x, scalar dt) const { return 1.0 / (1.0 + dt * strength_ * profile(x)); }
 
-    scalar start() const { return start_; }
-    scalar end() const { return end_; }
-    scalar strength() const { return strength_; }
+    std::string description() const override;
 
 private:
     scalar start_, end_, strength_;
 };
 
-} // namespace mps
+} // namespace mps::absorptions

@@ -1,4 +1,4 @@
-#include "boundary/waveMaker/waveTheory.H"
+#include "boundary/waveMaker/waveTheory/waveTheory.H"
 
 #include <cmath>
 #include <numbers>

@@ -1,0 +1,50 @@
+#include "boundary/waveMaker/flap/flap.H"
+
+#include "boundary/waveMaker/waveTheory/waveTheory.H"
+
+#include <cmath>
+
+namespace mps::waveMakers
+{
+
+namespace
+{
+const waveMaker::table::add<flap> registration("flap");
+}
+
+flap::flap(const dictionary& dict, const context& c)
+    : waveMaker(dict, c), wave_(regularWave::read(dict, c.g, waveTheory::flapTransfer)),
+      hinge_(dict.get<vector>("hinge"))
+{
+    signal_ = std::make_unique<regularSignal>(0.5 * wave_.stroke, wave_.period, wave_.rampTime);
+}
+
+scalar flap::angle(scalar t) const { return std::atan(signal_->value(t) / wave_.depth); }
+
+scalar flap::angleRate(scalar t) const
+{
+    const scalar q = signal_->value(t) / wave_.depth;
+    return signal_->rate(t) / wave_.depth / (1.0 + q * q);
+}
+
+vector flap::position(const vector& x0, scalar t) const
+{
+    const scalar th = angle(t), c = std::cos(th), s = std::sin(th);
+    const vector r = x0 - hinge_;
+    return hinge_ + vector(c * r.x() + s * r.y(), -s * r.x() + c * r.y());
+}
+
+vector flap::velocity(const vector& x0, scalar t) const
+{
+    const vector r = position(x0, t) - hinge_;
+    return angleRate(t) * vector(r.y(), -r.x());
+}
+
+vector flap::restPosition(const vector& x, scalar t) const
+{
+    const scalar th = angle(t), c = std::cos(th), s = std::sin(th);
+    const vector r = x - hinge_;
+    return hinge_ + vector(c * r.x() - s * r.y(), s * r.x() + c * r.y());
+}
+
+} // namespace mps::waveMakers

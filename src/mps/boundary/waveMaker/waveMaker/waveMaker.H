@@ -1,0 +1,90 @@
+/*---------------------------------------------------------------------------*\
+Class
+    mps::waveMaker
+
+Description
+    A moving paddle at the seaward end of a flume, the family of
+    `waveMaker.type` in constant/waveProperties. The paddle is a named wall
+    region of system/particleDict: its wall and dummy particles move rigidly
+    as the model's motion has them, driven by a paddleSignal. Waves run
+    towards +x.
+
+    The rest position of every paddle particle is recovered from the
+    starting state, so a restart continues the same motion exactly.
+
+    Usage (constant/waveProperties)
+        waveMaker:
+          type: piston           # a registered model (mpsOvertoppingFoam -listModels)
+          paddle: paddle         # wall region of system/particleDict
+          ...                    # the entries of the model
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "boundary/waveMaker/paddleSignal/paddleSignal.H"
+#include "core/particles.H"
+#include "io/runTimeSelectionTable.H"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <unordered_map>
+
+namespace mps
+{
+
+class waveMaker
+{
+public:
+    //- What a wave maker is built from besides its dictionary
+    struct context
+    {
+        std::filesystem::path caseDir;
+        //- The starting state, at time `time` [s]
+        const particles& p;
+        scalar time;
+        //- |g| [m/s^2]
+        scalar g;
+    };
+
+    static constexpr const char* familyName = "wave maker";
+    //- Constructors by name: (the waveMaker dictionary, context)
+    using table = runTimeSelectionTable<waveMaker, const dictionary&, const context&>;
+
+    //- The wave maker of constant/waveProperties, or null when it has none; the paddle's rest
+    //  positions come from the starting state
+    static std::unique_ptr<waveMaker> New(const dictionary& waveProperties, const context& c);
+
+    //- Reads `paddle` (a region of c.p)
+    waveMaker(const dictionary& dict, const context& c);
+    virtual ~waveMaker() = default;
+
+    //- Record the rest position of every paddle particle, p being the state at time t
+    void setRestPositions(const particles& p, scalar t);
+
+    //- Put the paddle particles where the motion has them at time t, with its velocity
+    void move(particles& p, scalar t) const;
+
+    //- Position and velocity at time t of the paddle point whose rest position is x0
+    virtual vector position(const vector& x0, scalar t) const = 0;
+    virtual vector velocity(const vector& x0, scalar t) const = 0;
+
+    const paddleSignal& signal() const { return *signal_; }
+
+    //- "paddle 'name', " and the model's own description
+    std::string description() const;
+
+protected:
+    //- The rest position of the paddle point that is at x at time t
+    virtual vector restPosition(const vector& x, scalar t) const = 0;
+    //- The model and its motion, for the log
+    virtual std::string motion() const = 0;
+
+    std::unique_ptr<paddleSignal> signal_;
+
+private:
+    std::string paddle_;
+    std::int32_t region_;
+    std::unordered_map<std::int64_t, vector> restPosition_;
+};
+
+} // namespace mps
