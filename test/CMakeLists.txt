@@ -11,6 +11,7 @@ add_executable(unitTests
   unit/parallelTest.C
   unit/dictionaryTest.C
   unit/particleFileTest.C
+  unit/fieldRegistryTest.C
   unit/neighbourListTest.C
   unit/surfaceTensionTest.C
   unit/auxiliaryCellTest.C

@@ -1,6 +1,7 @@
 # mpsCore: everything but the Trilinos solve, so editing a physics file never recompiles Trilinos code.
 add_library(mpsCore
   core/particles.C
+  core/fieldRegistry.C
   core/physicalProperties.C
   core/phaseTimers.C
   core/memoryUsage.C

@@ -218,12 +218,14 @@ int laplace(const std::filesystem::path& caseDir, double window, double maxDevia
             }
         }
         ++averaged;
-        if (!s.p.curvature.empty())
+        const auto* curvature = s.p.fields.find<scalar>("curvature");
+        const auto* layer = s.p.fields.find<std::uint8_t>("surfaceLayer");
+        if (curvature && layer)
         {
             for (std::size_t i = 0; i < s.p.size(); ++i)
             {
-                if (!s.p.surfaceLayer[i]) continue;
-                layerKappaR += s.p.curvature[i] * R;
+                if (!(*layer)[i]) continue;
+                layerKappaR += (*curvature)[i] * R;
                 ++layerCount;
             }
         }

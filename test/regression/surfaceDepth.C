@@ -80,13 +80,14 @@ try
                 if (reached[std::size_t(j) * nx + i]) outside.emplace_back(lo.x() + i * h, lo.y() + j * h);
 
         std::vector<int> delta0(rows, 0), delta1(rows, 0), spray(rows, 0);
+        const auto* layer = p.fields.find<std::uint8_t>("surfaceLayer");
+        const auto* sprayFlags = p.fields.find<std::uint8_t>("spray");
         int fluid = 0;
         for (std::size_t k = 0; k < p.size(); ++k)
         {
             if (p.type[k] != particleType::fluid) continue;
             ++fluid;
-            const bool f0 = p.freeSurface[k], f1 = !p.surfaceLayer.empty() && p.surfaceLayer[k],
-                       fs = !p.spray.empty() && p.spray[k];
+            const bool f0 = p.freeSurface[k], f1 = layer && (*layer)[k], fs = sprayFlags && (*sprayFlags)[k];
             if (!f0 && !f1 && !fs) continue;
             double depth = 1e300;
             for (const vector& o : outside) depth = std::min(depth, (o - p.position[k]).norm());

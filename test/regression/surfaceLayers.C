@@ -41,7 +41,9 @@ try
         if (dir.value < times.back().value - window - 1e-12 || dir.value == 0.0) continue;
         particleFileInfo info;
         const particles p = readParticleFile(caseDir / dir.name / "particles.vtp", info);
-        if (p.surfaceLayer.empty())
+        const auto* layer = p.fields.find<std::uint8_t>("surfaceLayer");
+        const auto* sprayFlags = p.fields.find<std::uint8_t>("spray");
+        if (!layer)
             throw std::runtime_error(dir.name
                                      + "/particles.vtp has no 'surfaceLayer' field (freeSurface type auxiliaryCell8?)");
         l0 = info.particleSpacing;
@@ -67,8 +69,8 @@ try
             if (p.type[i] != particleType::fluid || c < 0 || c >= columns) continue;
             const int row = std::min(rows - 1, static_cast<int>(std::lround((top[c] - p.position[i].y()) / l0)));
             delta0[row] += p.freeSurface[i];
-            delta1[row] += p.surfaceLayer[i];
-            if (!p.spray.empty()) spray[row] += p.spray[i];
+            delta1[row] += (*layer)[i];
+            if (sprayFlags) spray[row] += (*sprayFlags)[i];
         }
         ++samples;
     }

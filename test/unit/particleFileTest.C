@@ -69,7 +69,10 @@ TEST(particleFile, writesOnlyTheChosenOptionalFields)
 {
     particles p = test::squareLattice(3, 3, 0.01);
     for (auto& n : p.numberDensity) n = 6.5;
-    p.enableSurfaceFields(true, true, true);
+    for (const char* flags : {"surfaceLayer", "spray"}) p.addField<std::uint8_t>(flags);
+    p.addField<scalar>("curvature");
+    p.addField<vector>("normal");
+    p.addField<vector>("surfaceTension");
     const auto dir = scratch("chosen");
     const std::vector<std::string> chosen{"spray", "curvature"};
     writeParticleFile(dir / "particles.vtp", p, particleFileInfo{0.01, vector(-1, -1), vector(1, 1), 0.0}, &chosen);

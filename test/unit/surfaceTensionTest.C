@@ -42,10 +42,11 @@ void curvatureOf(particles& p, const std::string& model, bool allParticles = fal
     operators::numberDensity(p, list, 2.1 * l0, p.numberDensity);
     const freeSurface::auxiliaryCell8 criterion(dictionary::parse("beta: 0.97\n", "freeSurface"), l0);
     criterion.markFreeSurface(p, kernel::computeLatticeConstants(2.1 * l0, l0).n0);
-    p.enableSurfaceFields(true, true, false);
-    criterion.markSurfaceLayer(p, list, p.surfaceLayer);
-    if (allParticles) std::fill(p.surfaceLayer.begin(), p.surfaceLayer.end(), 1);
-    st.computeCurvature(p, list, p.surfaceLayer, carriers);
+    st.addFields(p);
+    auto& layer = p.fields.get<std::uint8_t>("surfaceLayer");
+    criterion.markSurfaceLayer(p, list, layer);
+    if (allParticles) std::fill(layer.begin(), layer.end(), 1);
+    st.computeCurvature(p, list, layer, carriers);
 }
 
 //- Lattice points inside a circle of radius R: about pi R^2 / l0^2 particles
@@ -93,11 +94,12 @@ discStatistics outerStatistics(const particles& p, double R)
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         if (!carriers[i]) continue;
-        const double k = p.curvature[i] * R;
+        const double k = p.fields.get<scalar>("curvature")[i] * R;
         sum += k;
         sum2 += k * k;
         const vector inward = -p.position[i].normalized();
-        normalError = std::max(normalError, std::acos(std::clamp(p.normal[i].dot(inward), -1.0, 1.0)));
+        normalError =
+            std::max(normalError, std::acos(std::clamp(p.fields.get<vector>("normal")[i].dot(inward), -1.0, 1.0)));
         ++n;
     }
     const double mean = sum / n;
@@ -127,12 +129,12 @@ TEST(surfaceTension, flatSurfaceHasZeroCurvature)
             if (ix < 10 || ix >= 30) continue;
             if (iy == 13)
             {
-                EXPECT_LT(std::abs(p.curvature[i]), 1e-9) << "top row, x " << ix;
-                EXPECT_NEAR(p.normal[i].y(), -1.0, 1e-12);
+                EXPECT_LT(std::abs(p.fields.get<scalar>("curvature")[i]), 1e-9) << "top row, x " << ix;
+                EXPECT_NEAR(p.fields.get<vector>("normal")[i].y(), -1.0, 1e-12);
             }
             if (model == std::string("nomura") && iy >= 10)
             {
-                EXPECT_NEAR(p.curvature[i], 0.0, 1e-9) << "row " << 13 - iy << " below the top";
+                EXPECT_NEAR(p.fields.get<scalar>("curvature")[i], 0.0, 1e-9) << "row " << 13 - iy << " below the top";
             }
         }
     }

@@ -60,7 +60,11 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
     spray_ = freeSurface::sprayCriterion::New(fs, disc_.l0);
     fs.checkUnknownKeys();
     surfaceTension_ = surfaceTensionModel::New(schemes, {props_.sigma, disc_.l0, freeSurface_->hasOwnLayer()});
-    particles_.enableSurfaceFields(freeSurface_->hasOwnLayer(), surfaceTension_ != nullptr, spray_ != nullptr);
+    // The fields the models compute; fields of the starting file that no model computes are dropped.
+    freeSurface_->addFields(particles_);
+    if (spray_) spray_->addFields(particles_);
+    if (surfaceTension_) surfaceTension_->addFields(particles_);
+    particles_.fields.dropUnclaimed();
     regularisation_ = particleRegularisation::New(schemes, disc_.l0);
     projection_ = std::make_unique<pressure::projection>(
         schemes, disc_, *laplacian_, *freeSurface_,

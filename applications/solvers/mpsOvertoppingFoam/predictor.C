@@ -46,13 +46,14 @@ void mpsSolver::predictor()
             laplacian_->apply(particles_, list_, particles_.velocity, lapU);
         }
         const scalar dt = deltaT_;
+        const std::vector<vector>* tension = surfaceTension_ ? &surfaceTension_->acceleration(particles_) : nullptr;
         forEachParticle(particles_.size(),
                         [&](std::size_t i)
                         {
                             if (particles_.type[i] != particleType::fluid) return;
                             vector a = props_.g;
                             if (!lapU.empty()) a += props_.nu * lapU[i];
-                            if (surfaceTension_) a += particles_.surfaceTension[i];
+                            if (tension) a += (*tension)[i];
                             particles_.velocity[i] += dt * a;
                             if (!absorption_) particles_.position[i] += dt * particles_.velocity[i];
                         });

@@ -22,8 +22,9 @@ void mpsSolver::surfaceTensionForce()
     // auxiliaryCell8 criterion selects it.
     operators::numberDensity(particles_, nearList(), disc_.reNumberDensity, particles_.numberDensity);
     freeSurface_->markFreeSurface(particles_, disc_.numberDensity.n0);
-    freeSurface_->markSurfaceLayer(particles_, list_, particles_.surfaceLayer);
-    surfaceTension_->computeCurvature(particles_, list_, particles_.surfaceLayer, tensionCarriers_);
+    auto& layer = particles_.fields.get<std::uint8_t>(freeSurface::freeSurfaceCriterion::layerField);
+    freeSurface_->markSurfaceLayer(particles_, list_, layer);
+    surfaceTension_->computeCurvature(particles_, list_, layer, tensionCarriers_);
     surfaceTension_->computeAcceleration(particles_, tensionCarriers_, props_.rho);
 }
 
@@ -40,6 +41,8 @@ void mpsSolver::markOutputLayers()
     phaseTimers::scope timer(timers_, phaseTimers::surfaceClassification);
     neighbourList cellList;
     cellList.build(particles_.position, (spray ? spray_->reach() : freeSurface_->layerReach()) * (1.0 + 1e-9));
-    if (layer) freeSurface_->markSurfaceLayer(particles_, cellList, particles_.surfaceLayer);
-    if (spray) spray_->markSpray(particles_, cellList, particles_.spray);
+    if (layer)
+        freeSurface_->markSurfaceLayer(
+            particles_, cellList, particles_.fields.get<std::uint8_t>(freeSurface::freeSurfaceCriterion::layerField));
+    if (spray) spray_->markSpray(particles_, cellList, particles_.fields.get<std::uint8_t>(spray_->sprayField));
 }

@@ -54,19 +54,37 @@ bool mpsSolver::writes(const std::string& field) const
 void mpsSolver::checkWriteFields(const timeControl& control) const
 {
     if (!control.writeFields) return;
-    for (const std::string& field : *control.writeFields)
+    // What this case can write: the restart fields, the number density and free-surface flags,
+    // and the fields its models added.
+    std::vector<std::string> valid = restartFields();
+    valid.insert(valid.end(), {"numberDensity", "freeSurface"});
+    for (const std::string& name : particles_.fields.writtenNames()) valid.push_back(name);
+    // The fields of models this case does not use, and what computes them
+    const std::vector<std::pair<std::string, std::string>> elsewhere{
+        {"surfaceLayer", "freeSurface.type auxiliaryCell8 or a surface-tension model in system/mpsSchemes"},
+        {"spray", "freeSurface.spray auxiliaryCell24 in system/mpsSchemes"},
+        {"curvature", "a surface-tension model in system/mpsSchemes and sigma in constant/transportProperties"},
+        {"normal", "a surface-tension model in system/mpsSchemes and sigma in constant/transportProperties"},
+        {"surfaceTension", "a surface-tension model in system/mpsSchemes and sigma in constant/transportProperties"}};
+    const dictionary controlDict = dictionary::read(caseDir_, "system/controlDict");
+    const std::vector<std::string> listed = controlDict.getWords("writeFields");
+    for (std::size_t k = 0; k < listed.size(); ++k)
     {
-        std::string needs;
-        if (field == "surfaceLayer" && !freeSurface_->hasOwnLayer() && !surfaceTension_)
-            needs = "freeSurface.type auxiliaryCell8 or a surface-tension model in system/mpsSchemes";
-        else if (field == "spray" && !spray_)
-            needs = "freeSurface.spray auxiliaryCell24 in system/mpsSchemes";
-        else if ((field == "curvature" || field == "normal" || field == "surfaceTension") && !surfaceTension_)
-            needs = "a surface-tension model in system/mpsSchemes and sigma in constant/transportProperties";
-        if (!needs.empty())
-            dictionary::read(caseDir_, "system/controlDict")
-                .fail("writeFields",
-                      "keyword 'writeFields': field '" + field + "' is not computed in this case; it needs " + needs);
+        const std::string& field = listed[k];
+        if (std::find(valid.begin(), valid.end(), field) != valid.end()) continue;
+        const auto other =
+            std::find_if(elsewhere.begin(), elsewhere.end(), [&](const auto& e) { return e.first == field; });
+        if (other != elsewhere.end())
+            throw inputError(controlDict.whereEntry("writeFields", k) + ": keyword 'writeFields': field '" + field
+                             + "' is not computed in this case; it needs " + other->second);
+        std::vector<std::string> known = valid;
+        for (const auto& e : elsewhere) known.push_back(e.first);
+        std::sort(valid.begin(), valid.end());
+        std::string list;
+        for (const auto& v : valid) list += (list.empty() ? "" : " ") + v;
+        throw inputError(controlDict.whereEntry("writeFields", k) + ": keyword 'writeFields', entry "
+                         + std::to_string(k + 1) + ": unknown value '" + field + "'; did you mean '"
+                         + nearest(field, known) + "'? valid in this case: (" + list + ")");
     }
 }
 

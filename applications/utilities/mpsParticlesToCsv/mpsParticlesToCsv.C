@@ -14,10 +14,62 @@ Usage
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
+#include <sstream>
 
 using namespace mps;
+
+namespace
+{
+
+//- The header and the cells of the CSV columns of a particle file's fields
+struct csvColumns : fieldVisitor
+{
+    std::vector<std::string> header;
+    std::vector<std::function<std::string(std::size_t)>> cells;
+
+    template <class T> void integers(const std::string& name, const std::vector<T>& v)
+    {
+        header.push_back(name);
+        cells.push_back([&v](std::size_t i) { return std::to_string(static_cast<long long>(v[i])); });
+    }
+    void visit(const std::string& name, const fieldOptions&, std::vector<std::uint8_t>& v) override
+    {
+        integers(name, v);
+    }
+    void visit(const std::string& name, const fieldOptions&, std::vector<std::int32_t>& v) override
+    {
+        integers(name, v);
+    }
+    void visit(const std::string& name, const fieldOptions&, std::vector<std::int64_t>& v) override
+    {
+        integers(name, v);
+    }
+    void visit(const std::string& name, const fieldOptions&, std::vector<scalar>& v) override
+    {
+        header.push_back(name);
+        cells.push_back([&v](std::size_t i) { return number(v[i]); });
+    }
+    void visit(const std::string& name, const fieldOptions&, std::vector<vector>& v) override
+    {
+        const char* axis[] = {"_x", "_y", "_z"};
+        for (int d = 0; d < nDim; ++d)
+        {
+            header.push_back(name + axis[d]);
+            cells.push_back([&v, d](std::size_t i) { return number(v[i][d]); });
+        }
+    }
+    static std::string number(scalar x)
+    {
+        std::ostringstream s;
+        s << std::setprecision(17) << x;
+        return s.str();
+    }
+};
+
+} // namespace
 
 int main(int argc, char* argv[])
 {
@@ -52,23 +104,22 @@ int main(int argc, char* argv[])
     try
     {
         particleFileInfo info;
-        const particles p = readParticleFile(caseDir / time / "particles.vtp", info);
+        particles p = readParticleFile(caseDir / time / "particles.vtp", info);
         const std::filesystem::path file =
             output.empty() ? caseDir / time / "particles.csv" : std::filesystem::path(output);
         std::ofstream out(file);
         out << std::setprecision(17) << "id,type,region,x,y,u,v,pressure,numberDensity,freeSurface";
-        if (!p.surfaceLayer.empty()) out << ",surfaceLayer";
-        if (!p.spray.empty()) out << ",spray";
-        if (!p.curvature.empty()) out << ",curvature";
+        // The other fields of the file, in its order: a column each, a vector's components as NAME_x, NAME_y.
+        csvColumns columns;
+        p.fields.visit(columns);
+        for (const std::string& name : columns.header) out << ',' << name;
         out << '\n';
         for (std::size_t i = 0; i < p.size(); ++i)
         {
             out << p.id[i] << ',' << int(p.type[i]) << ',' << p.region[i] << ',' << p.position[i].x() << ','
                 << p.position[i].y() << ',' << p.velocity[i].x() << ',' << p.velocity[i].y() << ',' << p.pressure[i]
                 << ',' << p.numberDensity[i] << ',' << int(p.freeSurface[i]);
-            if (!p.surfaceLayer.empty()) out << ',' << int(p.surfaceLayer[i]);
-            if (!p.spray.empty()) out << ',' << int(p.spray[i]);
-            if (!p.curvature.empty()) out << ',' << p.curvature[i];
+            for (const auto& column : columns.cells) out << ',' << column(i);
             out << '\n';
         }
         std::cout << "Wrote " << file.string() << ": " << p.size() << " particles\n";

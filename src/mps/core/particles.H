@@ -6,10 +6,17 @@ Description
     Particle data as a structure of arrays: one contiguous array per field.
     MPS loops touch few fields at a time, so each loop streams only what it
     uses. Particles are reordered by cell for locality (see
-    neighbour/cellList); the persistent identity of a particle is its id.
+    neighbour/neighbourList); the persistent identity of a particle is its id.
+
+    The core fields are members; the fields a model needs besides them (the
+    surface layer, the curvature of surface tension, a shift vector) are
+    added to `fields` by the model, in one line (addField), and follow the
+    particles from then on: resized, reordered, copied, written and read
+    back with the rest (core/fieldRegistry.H).
 \*---------------------------------------------------------------------------*/
 #pragma once
 
+#include "core/fieldRegistry.H"
 #include "core/types.H"
 
 #include <string>
@@ -37,17 +44,8 @@ struct particles
     //- Index into regionNames
     std::vector<std::int32_t> region;
 
-    // Optional fields: empty (no memory, no work, not written) unless the scene uses them.
-    //- Where surface tension acts: delta1 of the auxiliary-cell-8 criterion, or delta0
-    std::vector<std::uint8_t> surfaceLayer;
-    //- Spray particles, delta2 of the auxiliary-cell-24 criterion (output only)
-    std::vector<std::uint8_t> spray;
-    //- Surface curvature [1/m], positive where the liquid is convex
-    std::vector<scalar> curvature;
-    //- Unit surface normal, pointing into the liquid
-    std::vector<vector> normal;
-    //- Surface-tension acceleration [m/s^2]
-    std::vector<vector> surfaceTension;
+    //- The fields models add: nothing (no memory, no work, not written) unless a model in use adds it
+    fieldRegistry fields;
 
     //- Names of the regions the generator made (fluid blocks, walls)
     std::vector<std::string> regionNames;
@@ -59,9 +57,12 @@ struct particles
     //- Append one particle with zero velocity and pressure
     void append(const vector& x, particleType t, std::int64_t identity, std::int32_t regionIndex);
 
-    //- Give the optional fields storage, or drop it: the surface layer, the curvature, normal
-    //  and acceleration of surface tension, the spray flag
-    void enableSurfaceFields(bool layer, bool surfaceTension, bool spray);
+    //- Add a field of one value per particle, zero (or, for a restart field, as read from the
+    //  particle file), or take over the one of that name that is there
+    template <class T> std::vector<T>& addField(const std::string& name, fieldOptions options = {})
+    {
+        return fields.add<T>(name, size(), options);
+    }
 
     //- Reorder every field: new particle k is old particle order[k]; the particles an order leaves
     //  out are dropped

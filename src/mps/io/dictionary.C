@@ -329,21 +329,39 @@ std::string sortedList(std::vector<std::string> words)
 }
 } // namespace
 
-std::vector<std::string> dictionary::getChoices(const std::string& key, const std::vector<std::string>& valid) const
+std::vector<std::string> dictionary::getWords(const std::string& key) const
 {
     const YAML::Node n = valueNode(key);
     if (!n.IsSequence()) fail(key, "keyword '" + key + "': expected a list of words, found " + foundText(n));
     std::vector<std::string> words;
     for (std::size_t k = 0; k < n.size(); ++k)
     {
-        const std::string word = n[k].IsScalar() ? n[k].Scalar() : std::string();
-        if (std::find(valid.begin(), valid.end(), word) == valid.end())
-        {
+        if (!n[k].IsScalar())
             throw inputError(markText(file_->name, n[k].Mark()) + ": keyword '" + key + "', entry "
-                             + std::to_string(k + 1) + ": unknown value " + foundText(n[k]) + "; did you mean '"
-                             + nearest(word, valid) + "'? valid: (" + sortedList(valid) + ")");
+                             + std::to_string(k + 1) + ": expected a word, found " + foundText(n[k]));
+        words.push_back(n[k].Scalar());
+    }
+    return words;
+}
+
+std::string dictionary::whereEntry(const std::string& key, std::size_t k) const
+{
+    const YAML::Node n = found(key) ? node_[key] : YAML::Node();
+    if (n.IsSequence() && k < n.size()) return markText(file_->name, n[k].Mark());
+    return where(key);
+}
+
+std::vector<std::string> dictionary::getChoices(const std::string& key, const std::vector<std::string>& valid) const
+{
+    const std::vector<std::string> words = getWords(key);
+    for (std::size_t k = 0; k < words.size(); ++k)
+    {
+        if (std::find(valid.begin(), valid.end(), words[k]) == valid.end())
+        {
+            throw inputError(whereEntry(key, k) + ": keyword '" + key + "', entry " + std::to_string(k + 1)
+                             + ": unknown value '" + words[k] + "'; did you mean '" + nearest(words[k], valid)
+                             + "'? valid: (" + sortedList(valid) + ")");
         }
-        words.push_back(word);
     }
     return words;
 }

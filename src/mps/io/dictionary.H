@@ -71,8 +71,14 @@ public:
     std::string getChoice(const std::string& key, const std::vector<std::string>& valid,
                           const std::optional<std::string>& defaultValue = std::nullopt) const;
 
+    //- A key whose value is a list of words
+    std::vector<std::string> getWords(const std::string& key) const;
+
     //- A key whose value is a list of words, each one of a fixed set (an error names the entry)
     std::vector<std::string> getChoices(const std::string& key, const std::vector<std::string>& valid) const;
+
+    //- "file:line:column" of entry k (from 0) of a list-valued key
+    std::string whereEntry(const std::string& key, std::size_t k) const;
 
     //- A sub-dictionary; an absent optional one is empty
     dictionary subDict(const std::string& key) const;

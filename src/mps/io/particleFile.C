@@ -3,6 +3,8 @@
 #include "io/dictionary.H"
 
 #include <algorithm>
+#include <functional>
+#include <set>
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
@@ -87,18 +89,84 @@ std::vector<double> fieldValues(vtkFieldData* fd, const char* name, int count, c
     return v;
 }
 
+//- The arrays of the particle members
+const std::set<std::string>& coreArrays()
+{
+    static const std::set<std::string> names{"id",       "type",          "region",     "velocity",
+                                             "pressure", "numberDensity", "freeSurface"};
+    return names;
+}
+
+//- Writes the fields of a registry as point-data arrays, of the VTK type of their value type
+struct fieldWriter : fieldVisitor
+{
+    vtkPointData* pd;
+    std::function<bool(const std::string&)> chosen;
+
+    fieldWriter(vtkPointData* pointData, std::function<bool(const std::string&)> isChosen)
+        : pd(pointData), chosen(std::move(isChosen))
+    {
+    }
+    bool writes(const std::string& name, const fieldOptions& o) const
+    {
+        return o.restart || (o.written && chosen(name));
+    }
+    void visit(const std::string& name, const fieldOptions& o, std::vector<std::uint8_t>& v) override
+    {
+        if (writes(name, o)) addScalarArray<vtkUnsignedCharArray>(pd, name.c_str(), v);
+    }
+    void visit(const std::string& name, const fieldOptions& o, std::vector<std::int32_t>& v) override
+    {
+        if (writes(name, o)) addScalarArray<vtkTypeInt32Array>(pd, name.c_str(), v);
+    }
+    void visit(const std::string& name, const fieldOptions& o, std::vector<std::int64_t>& v) override
+    {
+        if (writes(name, o)) addScalarArray<vtkTypeInt64Array>(pd, name.c_str(), v);
+    }
+    void visit(const std::string& name, const fieldOptions& o, std::vector<scalar>& v) override
+    {
+        if (writes(name, o)) addScalarArray<vtkDoubleArray>(pd, name.c_str(), v);
+    }
+    void visit(const std::string& name, const fieldOptions& o, std::vector<vector>& v) override
+    {
+        if (writes(name, o)) addVectorArray(pd, name.c_str(), v);
+    }
+};
+
+//- A point-data array into the registry, its value type from the array's type
+void readField(fieldRegistry& fields, vtkDataArray& a, const std::string& name, const std::filesystem::path& file)
+{
+    const vtkIdType n = a.GetNumberOfTuples();
+    const int components = a.GetNumberOfComponents();
+    const fieldOptions options{};
+    auto copy = [&](auto& values)
+    {
+        for (vtkIdType i = 0; i < n; ++i) values[i] = static_cast<std::decay_t<decltype(values[0])>>(a.GetTuple1(i));
+    };
+    if (components == 1 && vtkUnsignedCharArray::SafeDownCast(&a))
+        copy(fields.addFromFile<std::uint8_t>(name, std::size_t(n), options));
+    else if (components == 1 && vtkTypeInt32Array::SafeDownCast(&a))
+        copy(fields.addFromFile<std::int32_t>(name, std::size_t(n), options));
+    else if (components == 1 && vtkTypeInt64Array::SafeDownCast(&a))
+        copy(fields.addFromFile<std::int64_t>(name, std::size_t(n), options));
+    else if (components == 1)
+        copy(fields.addFromFile<scalar>(name, std::size_t(n), options));
+    else if (components == 3)
+    {
+        auto& values = fields.addFromFile<vector>(name, std::size_t(n), options);
+        for (vtkIdType i = 0; i < n; ++i)
+            for (int d = 0; d < nDim; ++d) values[i][d] = a.GetComponent(i, d);
+    }
+    else
+        throw inputError(file.string() + ": point-data array '" + name + "' has " + std::to_string(components)
+                         + " components (a particle field has 1 or 3)");
+}
+
 } // namespace
 
 const std::vector<std::string>& restartFields()
 {
     static const std::vector<std::string> names{"id", "type", "region", "velocity", "pressure"};
-    return names;
-}
-
-const std::vector<std::string>& optionalFields()
-{
-    static const std::vector<std::string> names{"numberDensity", "freeSurface", "surfaceLayer",  "spray",
-                                                "curvature",     "normal",      "surfaceTension"};
     return names;
 }
 
@@ -138,16 +206,14 @@ void writeParticleFile(const std::filesystem::path& file, const particles& p, co
     addScalarArray<vtkTypeInt32Array>(pd, "region", p.region);
     pd->AddArray(velocity);
     addScalarArray<vtkDoubleArray>(pd, "pressure", p.pressure);
-    // Optional fields, written when in use and chosen (derived each step, so a restart does not read them).
-    auto write = [&](const char* name, const auto& field)
-    { return !field.empty() && (!optional || std::find(optional->begin(), optional->end(), name) != optional->end()); };
-    if (write("numberDensity", p.numberDensity)) addScalarArray<vtkDoubleArray>(pd, "numberDensity", p.numberDensity);
-    if (write("freeSurface", p.freeSurface)) addScalarArray<vtkUnsignedCharArray>(pd, "freeSurface", p.freeSurface);
-    if (write("surfaceLayer", p.surfaceLayer)) addScalarArray<vtkUnsignedCharArray>(pd, "surfaceLayer", p.surfaceLayer);
-    if (write("spray", p.spray)) addScalarArray<vtkUnsignedCharArray>(pd, "spray", p.spray);
-    if (write("curvature", p.curvature)) addScalarArray<vtkDoubleArray>(pd, "curvature", p.curvature);
-    if (write("normal", p.normal)) addVectorArray(pd, "normal", p.normal);
-    if (write("surfaceTension", p.surfaceTension)) addVectorArray(pd, "surfaceTension", p.surfaceTension);
+    // Optional fields, written when chosen: the number density and free-surface flags of the step,
+    // and the fields the models added (restart fields always).
+    auto chosen = [&](const std::string& name)
+    { return !optional || std::find(optional->begin(), optional->end(), name) != optional->end(); };
+    if (chosen("numberDensity")) addScalarArray<vtkDoubleArray>(pd, "numberDensity", p.numberDensity);
+    if (chosen("freeSurface")) addScalarArray<vtkUnsignedCharArray>(pd, "freeSurface", p.freeSurface);
+    fieldWriter fieldArrays{pd, chosen};
+    const_cast<fieldRegistry&>(p.fields).visit(fieldArrays);
 
     vtkFieldData* fd = poly->GetFieldData();
     addFieldScalars(fd, "TimeValue", {info.time});
@@ -221,33 +287,15 @@ particles readParticleFile(const std::filesystem::path& file, particleFileInfo& 
         p.freeSurface[i] = freeSurface ? static_cast<std::uint8_t>(freeSurface->GetTuple1(i)) : 0;
     }
 
-    // Optional fields, when the file has them (post-processing; a solver derives them anew).
-    auto readFlags = [&](const char* name, std::vector<std::uint8_t>& field)
+    // Every other array: a field a model added, kept for the model that adds it again (a restart
+    // field keeps its values) and for post-processing.
+    for (int k = 0; k < pd->GetNumberOfArrays(); ++k)
     {
-        if (vtkDataArray* a = pd->GetArray(name))
-        {
-            field.resize(p.size());
-            for (vtkIdType i = 0; i < n; ++i) field[i] = static_cast<std::uint8_t>(a->GetTuple1(i));
-        }
-    };
-    auto readVectors = [&](const char* name, std::vector<vector>& field)
-    {
-        if (vtkDataArray* a = pd->GetArray(name); a && a->GetNumberOfComponents() == 3)
-        {
-            field.resize(p.size());
-            for (vtkIdType i = 0; i < n; ++i)
-                for (int d = 0; d < nDim; ++d) field[i][d] = a->GetComponent(i, d);
-        }
-    };
-    readFlags("surfaceLayer", p.surfaceLayer);
-    readFlags("spray", p.spray);
-    if (vtkDataArray* a = pd->GetArray("curvature"))
-    {
-        p.curvature.resize(p.size());
-        for (vtkIdType i = 0; i < n; ++i) p.curvature[i] = a->GetTuple1(i);
+        vtkDataArray* a = pd->GetArray(k);
+        const std::string name = a && a->GetName() ? a->GetName() : "";
+        if (name.empty() || coreArrays().count(name)) continue;
+        readField(p.fields, *a, name, file);
     }
-    readVectors("normal", p.normal);
-    readVectors("surfaceTension", p.surfaceTension);
 
     vtkFieldData* fd = poly->GetFieldData();
     info.particleSpacing = fieldValues(fd, "particleSpacing", 1, file)[0];

@@ -5,9 +5,11 @@ Description
     compressed, Float64 positions and velocities so that a restart is exact).
 
     Point data: id, type, region, velocity, pressure (always: a restart reads
-    them), and the optional fields in use: numberDensity, freeSurface,
-    surfaceLayer, spray, curvature, normal, surfaceTension (derived again
-    every step, so a restart does not need them). Field data:
+    them), numberDensity and freeSurface (optional: derived again every step),
+    and the fields the models added (core/fieldRegistry.H): the optional
+    ones when chosen, the restart ones always. Reading keeps every other
+    array as a field of its own (flags, integers, scalars or vectors, by the
+    array's type), for the model that adds it again. Field data:
     particleSpacing, domainMin, domainMax, regionNames and TimeValue (which
     ParaView shows as the time).
 \*---------------------------------------------------------------------------*/
@@ -36,11 +38,8 @@ struct particleFileInfo
 
 //- The point-data fields a restart reads, written to every file
 const std::vector<std::string>& restartFields();
-//- The point-data fields a file may leave out (the controlDict's writeFields chooses among them)
-const std::vector<std::string>& optionalFields();
-
-//- Write p with its restart fields and, of the optional fields in use, those in `optional`
-//  (all of them when it is null)
+//- Write p with its restart fields and, of the optional fields (numberDensity, freeSurface and
+//  the written fields of p.fields), those in `optional` (all of them when it is null)
 void writeParticleFile(const std::filesystem::path& file, const particles& p, const particleFileInfo& info,
                        const std::vector<std::string>* optional = nullptr);
 

@@ -42,11 +42,10 @@ timeControl timeControl::read(const dictionary& d)
     c.runTimeModifiable = d.getOrDefault<bool>("runTimeModifiable", true);
     if (d.found("writeFields"))
     {
-        // The restart fields may be listed too: they are written anyway.
-        std::vector<std::string> valid = optionalFields();
-        valid.insert(valid.end(), restartFields().begin(), restartFields().end());
+        // The restart fields may be listed too: they are written anyway. Which names are valid
+        // depends on the models of the case: the solver checks them (mpsSolver::checkWriteFields).
         std::vector<std::string> optional;
-        for (const std::string& name : d.getChoices("writeFields", valid))
+        for (const std::string& name : d.getWords("writeFields"))
         {
             if (std::find(restartFields().begin(), restartFields().end(), name) == restartFields().end())
                 optional.push_back(name);

@@ -80,8 +80,9 @@ struct timeControl
     scalar maxAccelerationNumber = 0.5;
     scalar maxDeltaT = 1.0;
     bool runTimeModifiable = true;
-    //- Optional point-data fields to write (optionalFields() of io/particleFile.H); the restart
-    //  fields are always written. Not given: every optional field the case computes.
+    //- Optional point-data fields to write (numberDensity, freeSurface, the written fields of the
+    //  models in use); the restart fields are always written. Not given: every optional field
+    //  the case computes.
     std::optional<std::vector<std::string>> writeFields;
 
     //- Read system/controlDict of caseDir

@@ -30,6 +30,7 @@ class auxiliaryCell8 : public freeSurfaceCriterion
 public:
     auxiliaryCell8(const dictionary& dict, scalar l0);
 
+    void addFields(particles& p) const override { p.addField<std::uint8_t>(layerField); }
     void markSurfaceLayer(const particles& p, const neighbourList& list,
                           std::vector<std::uint8_t>& layer) const override;
     scalar layerReach() const override { return cells_.reach(1); }

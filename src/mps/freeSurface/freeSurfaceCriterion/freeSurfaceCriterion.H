@@ -41,6 +41,8 @@ class freeSurfaceCriterion
 {
 public:
     static constexpr const char* familyName = "free-surface criterion";
+    //- The particle field of the surface layer (flags)
+    static constexpr const char* layerField = "surfaceLayer";
     //- Constructors by name: (the freeSurface dictionary, l0 [m])
     using table = runTimeSelectionTable<freeSurfaceCriterion, const dictionary&, scalar>;
 
@@ -50,6 +52,9 @@ public:
     //- Reads beta
     explicit freeSurfaceCriterion(const dictionary& dict);
     virtual ~freeSurfaceCriterion() = default;
+
+    //- Add the particle fields the criterion writes (the surface layer, when it has its own)
+    virtual void addFields(particles&) const {}
 
     //- delta0 into p.freeSurface, from p.numberDensity (n*) and the reference n0
     void markFreeSurface(particles& p, scalar n0) const;

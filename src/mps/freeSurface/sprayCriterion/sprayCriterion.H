@@ -43,6 +43,12 @@ public:
 
     virtual ~sprayCriterion() = default;
 
+    //- The particle field of the spray flags
+    static constexpr const char* sprayField = "spray";
+
+    //- Add the particle field the spray flags go to
+    void addFields(particles& p) const { p.addField<std::uint8_t>(sprayField); }
+
     //- The spray flags into spray, from p.freeSurface (delta0); the list must reach reach()
     virtual void markSpray(const particles& p, const neighbourList& list, std::vector<std::uint8_t>& spray) const = 0;
 

@@ -36,6 +36,8 @@ void circleFit::computeCurvature(particles& p, const neighbourList& list, const 
                                  std::vector<std::uint8_t>& carriers) const
 {
     carriers.assign(p.size(), 0);
+    auto& curvature = p.fields.get<scalar>("curvature");
+    auto& normals = p.fields.get<vector>("normal");
     // The particles whose fit succeeded (a failed fit is no curvature, not kappa = 0)
     std::vector<std::uint8_t> fitted(p.size(), 0);
     const std::size_t n = p.size();
@@ -44,12 +46,12 @@ void circleFit::computeCurvature(particles& p, const neighbourList& list, const 
     forEachParticle(n,
                     [&](std::size_t i)
                     {
-                        p.curvature[i] = 0.0;
-                        p.normal[i] = vector::Zero();
+                        curvature[i] = 0.0;
+                        normals[i] = vector::Zero();
                         if (!layer[i] || !isFluid(i)) return;
                         const vector normal = countNormal(p, list, i);
                         if (normal == vector::Zero()) return;
-                        p.normal[i] = normal;
+                        normals[i] = normal;
 
                         // The outermost particle of each tangential bin, in units of l0.
                         const vector outward = -normal;
@@ -104,7 +106,7 @@ void circleFit::computeCurvature(particles& p, const neighbourList& list, const 
                         const scalar denominator = 1.0 + 0.5 * kappaCentres;
                         // A radius of the centres' contour under l0 is noise, not a surface.
                         const scalar kappa = std::clamp(kappaCentres / std::max(denominator, 0.5), -1.0, 1.0);
-                        p.curvature[i] = kappa / l0_;
+                        curvature[i] = kappa / l0_;
                         fitted[i] = 1;
                         carriers[i] = onContour;
                     });
@@ -113,7 +115,7 @@ void circleFit::computeCurvature(particles& p, const neighbourList& list, const 
     // one fit and so sees curvature below the lattice's resolution.
     if (smoothingRadius_ > 0.0)
     {
-        const std::vector<scalar> raw(p.curvature);
+        const std::vector<scalar> raw(curvature);
         forEachParticle(n,
                         [&](std::size_t i)
                         {
@@ -128,7 +130,7 @@ void circleFit::computeCurvature(particles& p, const neighbourList& list, const 
                                 sum += w * raw[j];
                                 weights += w;
                             }
-                            p.curvature[i] = sum / weights;
+                            curvature[i] = sum / weights;
                         });
     }
 }

@@ -53,6 +53,8 @@ void nomura::computeCurvature(particles& p, const neighbourList& list, const std
                               std::vector<std::uint8_t>& carriers) const
 {
     carriers.assign(p.size(), 0);
+    auto& curvature = p.fields.get<scalar>("curvature");
+    auto& normals = p.fields.get<vector>("normal");
     const std::size_t n = p.size();
     const scalar re2 = radius_ * radius_ * (1.0 + 1e-12);
     auto isFluid = [&](std::size_t j) { return p.type[j] == particleType::fluid; };
@@ -72,12 +74,12 @@ void nomura::computeCurvature(particles& p, const neighbourList& list, const std
     forEachParticle(n,
                     [&](std::size_t i)
                     {
-                        p.curvature[i] = 0.0;
-                        p.normal[i] = vector::Zero();
+                        curvature[i] = 0.0;
+                        normals[i] = vector::Zero();
                         if (!layer[i] || !isFluid(i)) return;
                         const vector normal = countNormal(p, list, i);
                         if (normal == vector::Zero()) return;
-                        p.normal[i] = normal;
+                        normals[i] = normal;
                         int count2 = 0;
                         for (const std::int32_t j : list.neighbours(i))
                         {
@@ -85,7 +87,7 @@ void nomura::computeCurvature(particles& p, const neighbourList& list, const std
                                       && count1[j] >= count1[i];
                         }
                         const scalar theta = std::min(scalar(count2) / flatCount_, 2.0) * 0.5 * std::numbers::pi;
-                        p.curvature[i] = 2.0 * std::cos(theta) / radius_;
+                        curvature[i] = 2.0 * std::cos(theta) / radius_;
                         carriers[i] = 1;
                     });
 }

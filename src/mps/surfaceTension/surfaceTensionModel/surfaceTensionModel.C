@@ -1,6 +1,7 @@
 #include "surfaceTension/surfaceTensionModel/surfaceTensionModel.H"
 
 #include "core/parallel.H"
+#include "freeSurface/freeSurfaceCriterion/freeSurfaceCriterion.H"
 #include "neighbour/neighbourList.H"
 
 #include <cmath>
@@ -77,14 +78,28 @@ vector surfaceTensionModel::countNormal(const particles& p, const neighbourList&
     return gradient / magnitude;
 }
 
+void surfaceTensionModel::addFields(particles& p) const
+{
+    p.addField<std::uint8_t>(freeSurface::freeSurfaceCriterion::layerField);
+    p.addField<scalar>("curvature");
+    p.addField<vector>("normal");
+    p.addField<vector>("surfaceTension");
+}
+
+const std::vector<vector>& surfaceTensionModel::acceleration(const particles& p) const
+{
+    return p.fields.get<vector>("surfaceTension");
+}
+
 void surfaceTensionModel::computeAcceleration(particles& p, const std::vector<std::uint8_t>& carriers, scalar rho) const
 {
     const scalar factor = sigma_ / (rho * layerThickness_);
-    forEachParticle(p.size(),
-                    [&](std::size_t i) {
-                        p.surfaceTension[i] =
-                            carriers[i] ? vector(factor * p.curvature[i] * p.normal[i]) : vector(vector::Zero());
-                    });
+    const auto& curvature = p.fields.get<scalar>("curvature");
+    const auto& normal = p.fields.get<vector>("normal");
+    auto& acceleration = p.fields.get<vector>("surfaceTension");
+    forEachParticle(
+        p.size(), [&](std::size_t i)
+        { acceleration[i] = carriers[i] ? vector(factor * curvature[i] * normal[i]) : vector(vector::Zero()); });
 }
 
 } // namespace mps

@@ -69,12 +69,19 @@ public:
     surfaceTensionModel(const dictionary& dict, const context& c, scalar defaultLayerThickness);
     virtual ~surfaceTensionModel() = default;
 
+    //- Add the particle fields: the surface layer, curvature [1/m] (positive where the liquid is
+    //  convex), unit normal (into the liquid) and the acceleration [m/s^2]
+    void addFields(particles& p) const;
+
+    //- The acceleration of every particle [m/s^2], from computeAcceleration
+    const std::vector<vector>& acceleration(const particles& p) const;
+
     //- Curvature and normal of every particle with layer[i] set (others: zero), and the particles
     //  that carry the force
     virtual void computeCurvature(particles& p, const neighbourList& list, const std::vector<std::uint8_t>& layer,
                                   std::vector<std::uint8_t>& carriers) const = 0;
 
-    //- p.surfaceTension = sigma kappa n / (rho d_st) on the carriers, from p.curvature and p.normal
+    //- The acceleration sigma kappa n / (rho d_st) on the carriers, from the curvature and normal
     void computeAcceleration(particles& p, const std::vector<std::uint8_t>& carriers, scalar rho) const;
 
     //- Distance the neighbour list must reach [m]
