@@ -5,6 +5,8 @@ add_executable(mpsOvertoppingFoam
   solvers/mpsOvertoppingFoam/predictor.C solvers/mpsOvertoppingFoam/surfaceLayer.C
   solvers/mpsOvertoppingFoam/pressureCorrector.C
   solvers/mpsOvertoppingFoam/checkParticles.C
+  solvers/mpsOvertoppingFoam/neighbours.C
+  solvers/mpsOvertoppingFoam/runStatistics.C
   solvers/mpsOvertoppingFoam/writeFields.C
 )
 target_link_libraries(mpsOvertoppingFoam PRIVATE mpsPressure)

@@ -2,7 +2,6 @@
 add_library(mpsCore
   core/particles.C
   core/fieldRegistry.C
-  core/physicalProperties.C
   core/phaseTimers.C
   core/memoryUsage.C
   kernel/weight.C
@@ -46,8 +45,9 @@ add_library(mpsCore
   pressure/source/mixed/mixed.C
   pressure/source/higherOrder/higherOrder.C
   pressure/projection/projection.C
-  boundary/particleGenerator/particleGenerator.C
+  generation/particleGenerator/particleGenerator.C
   io/dictionary.C
+  io/readPhysicalProperties.C
   io/particleFile.C
   io/timeDirectories.C
   time/timeControl.C

@@ -9,8 +9,8 @@
 // compared with the experiment at T, for the reference points with 0.5 <= T <= 3. Writes the
 // simulated front to CASE/postProcessing/surgeFront/0/surgeFront.dat; exits 1 when the RMS
 // relative deviation exceeds maxRms.
-#include "core/physicalProperties.H"
 #include "io/particleFile.H"
+#include "io/readPhysicalProperties.H"
 #include "io/timeDirectories.H"
 
 #include <algorithm>
@@ -76,7 +76,7 @@ try
     const double shift = argc > 3 ? std::stod(argv[3]) : 0.175;
     const double maxRms = argc > 4 ? std::stod(argv[4]) : 0.10;
 
-    const physicalProperties props = physicalProperties::read(caseDir);
+    const physicalProperties props = readPhysicalProperties(caseDir);
     const double g = props.g.norm();
 
     std::vector<frontSample> samples;

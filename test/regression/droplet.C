@@ -26,9 +26,9 @@
 //
 // keepsSquare: the same drop with surface tension off keeps its shape: the mode-4 amplitude at the
 // end is within `tolerance` of the initial one, and nothing is scattered.
-#include "core/physicalProperties.H"
 #include "io/dictionary.H"
 #include "io/particleFile.H"
+#include "io/readPhysicalProperties.H"
 #include "io/timeDirectories.H"
 #include "kernel/discretisation.H"
 #include "neighbour/neighbourList.H"
@@ -191,7 +191,7 @@ std::vector<sample> readTimes(const std::filesystem::path& caseDir, double& l0)
 
 int laplace(const std::filesystem::path& caseDir, double window, double maxDeviation, bool control = false)
 {
-    const physicalProperties props = physicalProperties::read(caseDir);
+    const physicalProperties props = readPhysicalProperties(caseDir);
     double l0 = 0.0;
     const auto times = readTimes(caseDir, l0);
     const double n0 = referenceDensity(caseDir, l0);
@@ -265,7 +265,7 @@ enum class squareCheck
 
 int square(const std::filesystem::path& caseDir, double side, double tolerance, squareCheck check)
 {
-    const physicalProperties props = physicalProperties::read(caseDir);
+    const physicalProperties props = readPhysicalProperties(caseDir);
     double l0 = 0.0;
     const auto times = readTimes(caseDir, l0);
     const double n0 = referenceDensity(caseDir, l0);

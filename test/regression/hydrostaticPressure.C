@@ -9,8 +9,8 @@
 // rho g (y_s - y), y their mean height. The same is reported row by row. Interior particles that
 // the standard criterion n* < beta n0 flags as surface (rows 3 or more below the top) are counted
 // and reported, not judged. Exits 1 when the bottom pressure deviates by more than maxDeviation.
-#include "core/physicalProperties.H"
 #include "io/particleFile.H"
+#include "io/readPhysicalProperties.H"
 #include "io/timeDirectories.H"
 
 #include <algorithm>
@@ -36,7 +36,7 @@ try
     const double window = argc > 2 ? std::stod(argv[2]) : 1.0;
     const double maxDeviation = argc > 3 ? std::stod(argv[3]) : 0.05;
 
-    const physicalProperties props = physicalProperties::read(caseDir);
+    const physicalProperties props = readPhysicalProperties(caseDir);
     const double rhoG = props.rho * props.g.norm();
     const auto times = listTimeDirectories(caseDir);
     if (times.size() < 2) throw std::runtime_error(caseDir.string() + ": fewer than two written times");

@@ -1,6 +1,6 @@
 // mpsParticleGen's geometry: a closed polyline has solid at its closing corner like at its others;
 // a fluid region's initial velocity.
-#include "boundary/particleGenerator/particleGenerator.H"
+#include "generation/particleGenerator/particleGenerator.H"
 #include "io/particleFile.H"
 
 #include <gtest/gtest.h>

@@ -18,7 +18,7 @@ std::string format(const vector& v)
 }
 } // namespace
 
-void mpsSolver::checkParticles()
+std::size_t mpsSolver::checkParticles()
 {
     std::vector<std::int32_t> keep;
     for (std::size_t i = 0; i < particles_.size(); ++i)
@@ -51,13 +51,13 @@ void mpsSolver::checkParticles()
         }
         keep.push_back(std::int32_t(i));
     }
-    if (keep.size() < particles_.size())
+    const std::size_t removed = particles_.size() - keep.size();
+    if (removed > 0)
     {
-        const std::size_t removed = particles_.size() - keep.size();
-        removedParticles_ += long(removed);
+        statistics_.removedParticles += long(removed);
         particles_.permute(keep);
-        updateNeighbours(false);
-        std::cout << "Removed " << removed << " fluid particle(s) that left the domain; " << removedParticles_
-                  << " in this run\n";
+        std::cout << "Removed " << removed << " fluid particle(s) that left the domain; "
+                  << statistics_.removedParticles << " in this run\n";
     }
+    return removed;
 }

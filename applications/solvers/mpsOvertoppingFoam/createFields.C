@@ -1,6 +1,7 @@
 #include "mpsSolver.H"
 
 #include "io/dictionary.H"
+#include "io/readPhysicalProperties.H"
 
 #include <algorithm>
 #include <cmath>
@@ -13,7 +14,7 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
     std::cout << "Create time\n\n";
     control_ = timeControl::read(caseDir_);
     controlDictStamp_ = std::filesystem::last_write_time(caseDir_ / "system/controlDict");
-    props_ = physicalProperties::read(caseDir_);
+    props_ = readPhysicalProperties(caseDir_);
 
     // The starting state: 0/ or any written time, as startFrom says.
     const auto times = listTimeDirectories(caseDir_);

@@ -79,12 +79,19 @@ void mpsSolver::rereadControlDict()
     }
 }
 
-void mpsSolver::restoreLastGood()
+stepRollback::state mpsSolver::currentState() const
 {
-    particles_ = lastGood_;
-    time_ = lastGoodTime_;
-    index_ = lastGoodIndex_;
-    unfittedDeltaT_ = lastGoodDeltaT_;
+    return {particles_, time_, index_, unfittedDeltaT_, maxAcceleration_};
+}
+
+void mpsSolver::restore(const stepRollback::state& s)
+{
+    // Not the acceleration: the step that broke its limit measured it, and the repeated step
+    // takes its shorter deltaT from it.
+    particles_ = s.particles;
+    time_ = s.time;
+    index_ = s.index;
+    unfittedDeltaT_ = s.unfittedDeltaT;
 }
 
 int mpsSolver::run()
@@ -95,16 +102,10 @@ int mpsSolver::run()
     // uninterrupted run has at that step, so that the two go on identically.
     updateNeighbours(index_ == 0);
     std::cout << "Starting time loop\n\n";
-    const scalar endEps = 1e-9 * control_.deltaT;
-    bool stop = false;
-    while (!stop && time_ < control_.endTime - endEps)
+    bool stop = control_.reachedEnd(time_);
+    while (!stop)
     {
-        lastGood_ = particles_;
-        lastGoodTime_ = time_;
-        lastGoodIndex_ = index_;
-        lastGoodDeltaT_ = unfittedDeltaT_;
-        lastGoodAcceleration_ = maxAcceleration_;
-        lastGoodWritten_ = index_ == startIndex_;
+        rollback_.keep(particles_, time_, index_, unfittedDeltaT_, maxAcceleration_, index_ == startIndex_);
 
         // A step that broke the acceleration limit it sets for itself (an impact, a particle shot
         // out of a thin sheet) is repeated with the shorter deltaT that limit gives.
@@ -133,6 +134,7 @@ int mpsSolver::run()
                 updateNeighbours(index_ % sortInterval_ == 0);
                 surfaceTensionForce();
                 predictor();
+                if (neighboursOutdated()) updateNeighbours(false);
                 pressureCorrector();
                 measureAcceleration();
                 if (tooStiff())
@@ -146,63 +148,36 @@ int mpsSolver::run()
                         throw blowUp(s.str() + "; the step was repeated " + std::to_string(maxAttempts - 1)
                                      + " times with a shorter deltaT and still broke the limit");
                     std::cout << "--> step repeated with a shorter deltaT: " << s.str() << "\n\n";
-                    ++rejectedSteps_;
-                    restoreLastGood();
+                    ++statistics_.rejectedSteps;
+                    restore(rollback_.saved());
                     continue;
                 }
-                checkParticles();
+                if (checkParticles() > 0) updateNeighbours(false);
             }
             catch (const blowUp& e)
             {
                 writeLastGoodState();
                 std::cerr << "\n--> FOAM FATAL ERROR: " << e.what() << "\n    last good state: time "
-                          << timeName(lastGoodTime_, control_.timePrecision) << "\n";
+                          << timeName(rollback_.saved().time, control_.timePrecision) << "\n";
                 std::cout << "\nStopped with a diagnosis at time " << time_ << " (see stderr)\n";
                 return 2;
             }
             break;
         }
-        if (index_ == startIndex_ + 1) firstStepFileBytes_ = fileBackedResidentBytes();
+        if (index_ == startIndex_ + 1) statistics_.firstStepDone();
 
         for (auto& f : functionObjects_) f->execute(particles_, time_, deltaT_);
         rereadControlDict();
-        const bool atEnd = time_ >= control_.endTime - endEps;
-        const bool writeNow = control_.stopAt == timeControl::stopAtType::writeNow;
-        stop = writeNow || control_.stopAt == timeControl::stopAtType::noWriteNow;
-        const bool noWrite = control_.stopAt == timeControl::stopAtType::noWriteNow;
-        if (!noWrite && (control_.isWriteTime(time_, deltaT_, index_) || atEnd || writeNow))
-        {
-            writeFields();
-        }
+        const timeControl::stepEnd end = control_.afterStep(time_, deltaT_, index_);
+        if (end.write) writeFields();
+        stop = end.stop;
         std::cout << "ExecutionTime = " << double(std::clock()) / CLOCKS_PER_SEC - cpuStart
                   << " s  ClockTime = " << std::round(elapsed(wallStart)) << " s\n\n";
     }
 
-    const long steps = index_ - startIndex_;
-    const double wall = elapsed(wallStart);
-    std::cout << "End\n\n"
-              << "Run summary: " << steps << " steps, " << particles_.size() << " particles, wall time " << wall
-              << " s, " << (steps ? 1e3 * wall / steps : 0.0) << " ms/step, "
-              << (steps ? 1e6 * wall / (double(steps) * particles_.size()) : 0.0) << " us/particle-step\n"
-              << "PPE iterations: mean " << (steps ? double(projection_->solves().iterations) / steps : 0.0) << ", max "
-              << projection_->solves().maxIterations << ", not converged in " << projection_->solves().notConverged
-              << " step(s); neighbour lists built " << neighbourRebuilds_ << " times\n"
-              << "Steps repeated with a shorter deltaT (acceleration limit): " << rejectedSteps_ << "\n"
-              << "Fluid particles: " << particles_.count(particleType::fluid) << " at the end, " << removedParticles_
-              << " removed on leaving the domain\n";
-    // Per particle: the peak above start-up, and the same without the code first run in the first
-    // step (the solvers' libraries), which does not grow with the particles: the data.
-    const std::size_t peak = peakResidentBytes();
-    const std::size_t aboveStartup = peak > startupResidentBytes_ ? peak - startupResidentBytes_ : 0;
-    const std::size_t code = firstStepFileBytes_ > startupFileBytes_ ? firstStepFileBytes_ - startupFileBytes_ : 0;
-    const std::size_t data = aboveStartup > code ? aboveStartup - code : 0;
-    const double perParticle = particles_.size() ? 1.0 / double(particles_.size()) : 0.0;
-    std::cout << "Peak memory: " << peak / 1048576.0 << " MiB resident, " << aboveStartup / 1048576.0
-              << " MiB above the " << startupResidentBytes_ / 1048576.0 << " MiB of the libraries at start-up ("
-              << double(aboveStartup) * perParticle << " bytes/particle); without the " << code / 1048576.0
-              << " MiB of code first run in the first step, data: " << double(data) * perParticle
-              << " bytes/particle\n";
-    timers_.report(std::cout, steps, particles_.size());
+    std::cout << "End\n\n";
+    statistics_.report(std::cout, index_ - startIndex_, particles_.size(), particles_.count(particleType::fluid),
+                       elapsed(wallStart), projection_->solves(), timers_);
     return 0;
 }
 

@@ -4,7 +4,8 @@ Class
 
 Description
     The standard MPS time step of mpsOvertoppingFoam (Koshizuka & Oka 1996),
-    one stage per file:
+    one stage per file; run() in mpsOvertoppingFoam.C holds the list of
+    stages, and no stage calls another:
 
         setDeltaT.C          the time step from its stability limits and the write times, and
                              the acceleration of the step taken, which limits the next
@@ -13,15 +14,19 @@ Description
         pressureCorrector.C  the pressure step (pressure::projection): n*, free surface, PPE,
                              solve, u = u* - dt/rho grad p, r = r* + dt u'
         checkParticles.C     NaN and escape diagnosis; removal of water leaving an open domain
-        writeFields.C        time directories, the .pvd series, purgeWrite
+        writeFields.C        time directories with the output-only classifications, the .pvd
+                             series, purgeWrite
         createFields.C       reads the case and the starting state
+
+    and the helpers they share: neighbours.C (the neighbour lists),
+    stepRollback.H (the state a refused step goes back to), runStatistics
+    (the summary at the end).
 \*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "boundary/absorption/absorption/absorption.H"
 #include "boundary/waveMaker/waveMaker/waveMaker.H"
 #include "core/blowUp.H"
-#include "core/memoryUsage.H"
 #include "core/phaseTimers.H"
 #include "core/physicalProperties.H"
 #include "freeSurface/freeSurfaceCriterion/freeSurfaceCriterion.H"
@@ -35,6 +40,8 @@ Description
 #include "pressure/pressureSolver.H"
 #include "pressure/projection/projection.H"
 #include "regularisation/particleRegularisation/particleRegularisation.H"
+#include "runStatistics.H"
+#include "stepRollback.H"
 #include "surfaceTension/surfaceTensionModel/surfaceTensionModel.H"
 #include "time/timeControl.H"
 
@@ -67,7 +74,10 @@ private:
     mps::scalar maxFluidSpeed() const;
     //- A fixed deltaT (adjustTimeStep false) over a limit the run will meet is an input error
     void checkFixedDeltaT(const mps::timeControl& control) const;
+    //- Build the neighbour lists at the present positions (reorder: sort the particles by cell first)
     void updateNeighbours(bool reorder);
+    //- Has a particle moved more than half the skin since the lists were built?
+    bool neighboursOutdated() const;
     //- Distance the neighbour list must reach for every model in use [m], without the skin
     mps::scalar listRadius() const;
     void surfaceTensionForce();
@@ -76,17 +86,21 @@ private:
     void pressureCorrector();
     //- The largest fluid acceleration of the step just taken, for the next step's limit
     void measureAcceleration();
-    void checkParticles();
+    //- Throws blowUp for a non-finite or escaped particle; returns the number of fluid particles
+    //  removed on leaving an open domain (the neighbour lists are then out of date)
+    std::size_t checkParticles();
     //- Did the step just taken accelerate the water more than its dt allows (adjustTimeStep on)?
     bool tooStiff() const;
-    //- Go back to the state of the start of the step
-    void restoreLastGood();
+    //- The state the step starts from, and going back to it (all but the acceleration)
+    stepRollback::state currentState() const;
+    void restore(const stepRollback::state& s);
     void writeFields();
     //- Is the optional field written (controlDict writeFields)?
     bool writes(const std::string& field) const;
     //- A listed field this case does not compute is an input error
     void checkWriteFields(const mps::timeControl& control) const;
     void rereadControlDict();
+    //- Write the state the step started from, unless it is on disk already
     void writeLastGoodState();
     //- YAML of the function objects' history, for uniform/functionObjects
     std::string functionObjectState() const;
@@ -114,7 +128,6 @@ private:
     std::unique_ptr<mps::pressure::projection> projection_;
     //- Fluid particles that leave the domain box are removed and counted (else: the run stops)
     bool removeLeavingParticles_ = false;
-    long removedParticles_ = 0;
     //- Skin of the Verlet neighbour list [m]
     mps::scalar skin_ = 0.0;
     //- Steps between re-sorts of the particles by cell: between them the PPE rows stay the same
@@ -137,8 +150,6 @@ private:
     std::vector<mps::vector> stepStartVelocity_;
     //- Id of the particle with that acceleration
     std::int64_t fastestAccelerated_ = -1;
-    //- Steps repeated with a shorter dt because they broke the acceleration limit
-    long rejectedSteps_ = 0;
     mps::neighbourList list_;
     //- The pairs of list_ within the number-density and gradient radii (+ skin), for the kernels of
     //  radius 2.1 l0 that would otherwise skip two of every three pairs of list_; empty when those
@@ -147,20 +158,9 @@ private:
     const mps::neighbourList& nearList() const { return nearList_.indices().empty() ? list_ : nearList_; }
     std::vector<mps::vector> listPositions_;
     std::deque<std::string> writtenTimes_;
-    mps::particles lastGood_;
-    mps::scalar lastGoodTime_ = 0.0;
-    long lastGoodIndex_ = 0;
-    mps::scalar lastGoodDeltaT_ = 0.0;
-    mps::scalar lastGoodAcceleration_ = 0.0;
-    bool lastGoodWritten_ = true;
+    stepRollback rollback_;
 
-    // Statistics
-    //- Resident memory before the case was read: libraries, MPI, Kokkos [bytes]
-    std::size_t startupResidentBytes_ = mps::residentBytes();
-    //- Of the resident memory, pages of files (code and libraries): at start-up, and once the first
-    //  step has run the code of every phase (the Trilinos solvers' code is paged in then) [bytes]
-    std::size_t startupFileBytes_ = mps::fileBackedResidentBytes();
-    std::size_t firstStepFileBytes_ = 0;
+    // Statistics (built before the constructor reads the case: the memory of the libraries alone)
+    runStatistics statistics_;
     mps::phaseTimers timers_;
-    long neighbourRebuilds_ = 0;
 };

@@ -1,11 +1,31 @@
 #include "mpsSolver.H"
 
 #include "io/dictionary.H"
+#include "neighbour/neighbourList.H"
 
 #include <algorithm>
 #include <iostream>
 
 using namespace mps;
+
+void mpsSolver::markOutputLayers()
+{
+    // Output-only classification, at write times, at the written positions, from the delta0 flags
+    // of the step (computed at the predicted positions r*). With surface tension on, the written
+    // surfaceLayer, curvature and normal are those of the start of the step that acted. The
+    // 24-cell block reaches further than the step's list, so it gets a list of its own.
+    // Fields left out of writeFields are not classified.
+    const bool layer = freeSurface_->hasOwnLayer() && !surfaceTension_ && writes("surfaceLayer");
+    const bool spray = spray_ && writes("spray");
+    if (!layer && !spray) return;
+    phaseTimers::scope timer(timers_, phaseTimers::surfaceClassification);
+    neighbourList cellList;
+    cellList.build(particles_.position, (spray ? spray_->reach() : freeSurface_->layerReach()) * (1.0 + 1e-9));
+    if (layer)
+        freeSurface_->markSurfaceLayer(
+            particles_, cellList, particles_.fields.get<std::uint8_t>(freeSurface::freeSurfaceCriterion::layerField));
+    if (spray) spray_->markSpray(particles_, cellList, particles_.fields.get<std::uint8_t>(spray_->sprayField));
+}
 
 void mpsSolver::writeFields()
 {
@@ -29,19 +49,14 @@ void mpsSolver::writeFields()
 
 void mpsSolver::writeLastGoodState()
 {
-    if (lastGoodWritten_) return;
-    std::swap(particles_, lastGood_);
-    std::swap(time_, lastGoodTime_);
-    std::swap(index_, lastGoodIndex_);
-    std::swap(unfittedDeltaT_, lastGoodDeltaT_);
-    std::swap(maxAcceleration_, lastGoodAcceleration_);
+    if (rollback_.written()) return;
+    const stepRollback::state now = currentState();
+    restore(rollback_.saved());
+    maxAcceleration_ = rollback_.saved().maxAcceleration;
     writeFields();
-    std::swap(particles_, lastGood_);
-    std::swap(time_, lastGoodTime_);
-    std::swap(index_, lastGoodIndex_);
-    std::swap(unfittedDeltaT_, lastGoodDeltaT_);
-    std::swap(maxAcceleration_, lastGoodAcceleration_);
-    lastGoodWritten_ = true;
+    restore(now);
+    maxAcceleration_ = now.maxAcceleration;
+    rollback_.markWritten();
 }
 
 bool mpsSolver::writes(const std::string& field) const

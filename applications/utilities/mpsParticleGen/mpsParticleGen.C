@@ -9,7 +9,7 @@ Description
 Usage
     mpsParticleGen [-case DIR] [-help]
 \*---------------------------------------------------------------------------*/
-#include "boundary/particleGenerator/particleGenerator.H"
+#include "generation/particleGenerator/particleGenerator.H"
 #include "io/dictionary.H"
 #include "io/timeDirectories.H"
 

@@ -1,7 +1,7 @@
 /*---------------------------------------------------------------------------*\
 Description
     The fluid and the field it moves in: constant/transportProperties and
-    constant/g.
+    constant/g (read by io/readPhysicalProperties.H).
 
     Usage
         # constant/transportProperties
@@ -16,8 +16,6 @@ Description
 
 #include "core/types.H"
 
-#include <filesystem>
-
 namespace mps
 {
 
@@ -31,8 +29,6 @@ struct physicalProperties
     scalar sigma = 0.0;
     //- Gravity [m/s^2]
     vector g = vector::Zero();
-
-    static physicalProperties read(const std::filesystem::path& caseDir);
 };
 
 } // namespace mps

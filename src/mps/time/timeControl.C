@@ -88,6 +88,16 @@ bool timeControl::isWriteTime(scalar t, scalar dt, long index) const
     return now > before;
 }
 
+timeControl::stepEnd timeControl::afterStep(scalar t, scalar dt, long index) const
+{
+    const bool writeNow = stopAt == stopAtType::writeNow;
+    const bool noWriteNow = stopAt == stopAtType::noWriteNow;
+    stepEnd end;
+    end.stop = writeNow || noWriteNow || reachedEnd(t);
+    end.write = !noWriteNow && (isWriteTime(t, dt, index) || reachedEnd(t) || writeNow);
+    return end;
+}
+
 scalar timeControl::fitToWriteTime(scalar t, scalar dt) const
 {
     scalar target = endTime;

@@ -94,6 +94,19 @@ struct timeControl
 
     //- Shorten dt so that the step lands on the next write time or endTime
     scalar fitToWriteTime(scalar t, scalar dt) const;
+
+    //- Has the run reached endTime at time t (to a round-off of deltaT)?
+    bool reachedEnd(scalar t) const { return t >= endTime - 1e-9 * deltaT; }
+
+    //- What a step that ends at time t (index = step count) is followed by: a written time
+    //  (a write time, endTime, or stopAt writeNow) and the end of the run (endTime, or stopAt
+    //  writeNow or noWriteNow; noWriteNow writes nothing)
+    struct stepEnd
+    {
+        bool write = false;
+        bool stop = false;
+    };
+    stepEnd afterStep(scalar t, scalar dt, long index) const;
 };
 
 } // namespace mps

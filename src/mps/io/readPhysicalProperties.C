@@ -1,11 +1,11 @@
-#include "core/physicalProperties.H"
+#include "io/readPhysicalProperties.H"
 
 #include "io/dictionary.H"
 
 namespace mps
 {
 
-physicalProperties physicalProperties::read(const std::filesystem::path& caseDir)
+physicalProperties readPhysicalProperties(const std::filesystem::path& caseDir)
 {
     physicalProperties props;
     const dictionary transport = dictionary::read(caseDir, "constant/transportProperties");

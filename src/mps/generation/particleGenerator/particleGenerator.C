@@ -1,4 +1,4 @@
-#include "boundary/particleGenerator/particleGenerator.H"
+#include "generation/particleGenerator/particleGenerator.H"
 
 #include "io/dictionary.H"
 #include "kernel/discretisation.H"
