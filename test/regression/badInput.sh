@@ -38,7 +38,33 @@ expectError system/mpsSolution 's/type: MueLu/type: ILU/' "system/mpsSolution:[0
 expectError constant/transportProperties 's/^rho:.*/rho: -1/' "constant/transportProperties:[0-9]+:[0-9]+: .*rho"
 expectError constant/g 's/.*//' "constant/g"
 expectError system/mpsSchemes delete "system/mpsSchemes: cannot open"
+# A key given twice: an error naming both places (a parser alone takes one of them silently).
+expectError system/mpsSchemes 's/^  beta: 0.97.*/  beta: 0.97\n  beta: 0.9/' \
+    "system/mpsSchemes:[0-9]+:3: keyword 'beta' given twice in sub-dictionary 'freeSurface' of system/mpsSchemes: first at system/mpsSchemes:[0-9]+:3"
+# A model name that is not registered: the family, the nearest name and the valid ones.
+expectError system/mpsSchemes 's/type: minimumPressure/type: minimumPresure/' \
+    "system/mpsSchemes:[0-9]+:[0-9]+: keyword 'type': unknown pressure gradient 'minimumPresure'; did you mean 'minimumPressure'\? valid: \(.*plain.*\)"
+expectError system/mpsSchemes 's/^regularisation:/collision:/' \
+    "system/mpsSchemes:[0-9]+:[0-9]+: keyword 'collision': the collision model is a particle regularisation now"
 expectError 0/particles.vtp delete "0/particles.vtp"
+
+# The particle generator: a spacing that would make more particles than the machine holds is
+# refused before anything is allocated, with the estimate.
+expectGeneratorError()  # FILE SED_EXPR REGEX
+{
+    rm -rf "$work"; mkdir -p "$(dirname "$work")"; cp -r "$tutorial" "$work"
+    (cd "$work" && ./Allclean) || { echo "FAIL: setup"; failures=$((failures+1)); return; }
+    sed -i "$2" "$work/$1"
+    output=$(timeout 60 mpsParticleGen -case "$work" 2>&1); status=$?
+    if [ $status -eq 1 ] && grep -qE "$3" <<< "$output"; then
+        echo "ok:   $1 [$2] -> $(grep -E "$3" <<< "$output" | head -n 1)"
+    else
+        echo "FAIL: $1 [$2]: exit status $status, expected /$3/ in:"; echo "$output" | tail -n 5
+        failures=$((failures+1))
+    fi
+}
+expectGeneratorError system/particleDict 's/^particleSpacing:.*/particleSpacing: 1e-7/' \
+    "system/particleDict:[0-9]+:[0-9]+: keyword 'particleSpacing': 1e-07 m would make about [0-9.e+]+ particles, which need about [0-9.e+]+ GiB .* expected a spacing of at least"
 
 echo "badInput: $failures failure(s)"
 [ $failures -eq 0 ]

@@ -112,3 +112,16 @@ TEST(dictionary, nearestWord)
     EXPECT_EQ(nearest("adjustTimestep", {"adjustTimeStep", "maxCo", "maxDeltaT"}), "adjustTimeStep");
     EXPECT_EQ(editDistance("kitten", "sitting"), 3u);
 }
+
+// A key given twice, at the top or in a sub-dictionary or a list entry, is an error naming both
+// places: a parser alone keeps both and a lookup takes the first.
+TEST(dictionary, keyGivenTwiceNamesBothLines)
+{
+    const auto top = errorOf([] { dictionary::parse("endTime: 1\ndeltaT: 0.1\nendTime: 2\n", "system/controlDict"); });
+    EXPECT_NE(top.find("system/controlDict:3:1: keyword 'endTime' given twice"), std::string::npos) << top;
+    EXPECT_NE(top.find("first at system/controlDict:1:1"), std::string::npos) << top;
+    const auto nested =
+        errorOf([] { dictionary::parse("fluid:\n  - {name: a, type: box, name: b}\n", "system/particleDict"); });
+    EXPECT_NE(nested.find("keyword 'name' given twice in sub-dictionary 'fluid[0]'"), std::string::npos) << nested;
+    EXPECT_NO_THROW(dictionary::parse("a: {x: 1}\nb: {x: 1}\n", "same key in two dictionaries"));
+}

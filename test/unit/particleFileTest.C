@@ -1,4 +1,5 @@
 // Particle files written with VTK's XML writer read back, through VTK's reader, bit for bit.
+#include "io/dictionary.H"
 #include "io/particleFile.H"
 #include "io/timeDirectories.H"
 #include "testLattice.H"
@@ -7,6 +8,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 using namespace mps;
 
@@ -133,5 +135,36 @@ TEST(timeDirectories, writtenAtomicallyAndListedInOrder)
     for (const auto& e : std::filesystem::directory_iterator(dir))
         EXPECT_EQ(e.path().filename().string().find(".writing"), std::string::npos) << "left a temporary";
     EXPECT_TRUE(std::filesystem::exists(dir / "particles.pvd"));
+    std::filesystem::remove_all(dir);
+}
+
+// A particle file with a non-finite position or velocity is refused when it is read, naming the
+// file and the particle (not left to surface as a blow-up at the first step).
+TEST(particleFile, nonFiniteStateIsAnInputError)
+{
+    const auto dir = scratch("nonFinite");
+    for (const bool inPosition : {true, false})
+    {
+        particles p = test::squareLattice(3, 3, 0.01);
+        if (inPosition)
+            p.position[4].y() = std::numeric_limits<double>::quiet_NaN();
+        else
+            p.velocity[7].x() = std::numeric_limits<double>::infinity();
+        writeParticleFile(dir / "particles.vtp", p, particleFileInfo{0.01, vector(-1, -1), vector(1, 1), 0.0});
+        particleFileInfo info;
+        try
+        {
+            readParticleFile(dir / "particles.vtp", info);
+            FAIL() << "no error";
+        }
+        catch (const inputError& e)
+        {
+            const std::string what = e.what();
+            EXPECT_NE(what.find("particles.vtp: particle " + std::to_string(p.id[inPosition ? 4 : 7])),
+                      std::string::npos)
+                << what;
+            EXPECT_NE(what.find("non-finite"), std::string::npos) << what;
+        }
+    }
     std::filesystem::remove_all(dir);
 }

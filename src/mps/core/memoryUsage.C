@@ -17,6 +17,12 @@ void retainFreedMemory()
     mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max());
 }
 
+std::size_t physicalMemoryBytes()
+{
+    const long pages = sysconf(_SC_PHYS_PAGES), pageSize = sysconf(_SC_PAGE_SIZE);
+    return pages > 0 && pageSize > 0 ? static_cast<std::size_t>(pages) * static_cast<std::size_t>(pageSize) : 0;
+}
+
 std::size_t peakResidentBytes()
 {
     rusage usage{};

@@ -15,6 +15,13 @@ namespace mps
 //  back (munmap) and the next step would page-fault it in again, which cost a quarter of the run.
 void retainFreedMemory();
 
+//- Physical memory of the machine [bytes]; 0 where it cannot be read
+std::size_t physicalMemoryBytes();
+
+//- Memory the solver takes per particle [bytes]: the slope of its peak between 25 000 and
+//  100 000 particles, 1673 and 1741 bytes (doc/benchmarks.md), rounded up
+inline constexpr std::size_t solverBytesPerParticle = 1750;
+
 //- Largest resident set size the process has had so far [bytes]
 std::size_t peakResidentBytes();
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 namespace mps
@@ -74,6 +75,33 @@ template <class T> bool convertScalar(const YAML::Node& n, T& out)
     catch (const YAML::BadConversion&)
     {
         return false;
+    }
+}
+
+//- A key given twice in one map, at any depth, is an error naming both places (yaml-cpp keeps
+//  both entries, and a lookup would silently take the first)
+void checkDuplicateKeys(const std::string& file, const YAML::Node& node, const std::string& path)
+{
+    if (node.IsMap())
+    {
+        std::map<std::string, YAML::Mark> seen;
+        for (auto it = node.begin(); it != node.end(); ++it)
+        {
+            const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string();
+            const auto [first, isNew] = seen.emplace(key, it->first.Mark());
+            if (!isNew)
+            {
+                throw inputError(markText(file, it->first.Mark()) + ": keyword '" + key + "' given twice in "
+                                 + (path.empty() ? "dictionary " + file : "sub-dictionary '" + path + "' of " + file)
+                                 + ": first at " + markText(file, first->second) + "; keep one of them");
+            }
+            checkDuplicateKeys(file, it->second, path.empty() ? key : path + "." + key);
+        }
+    }
+    else if (node.IsSequence())
+    {
+        for (std::size_t k = 0; k < node.size(); ++k)
+            checkDuplicateKeys(file, node[k], path + "[" + std::to_string(k) + "]");
     }
 }
 
@@ -180,6 +208,7 @@ dictionary dictionary::parse(const std::string& text, const std::string& display
         throw inputError(markText(displayName, root.Mark())
                          + ": expected a dictionary of 'keyword: value' entries, found " + foundText(root));
     }
+    checkDuplicateKeys(displayName, root, "");
     return dictionary(file, root, "");
 }
 

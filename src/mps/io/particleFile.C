@@ -3,8 +3,10 @@
 #include "io/dictionary.H"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <set>
+#include <sstream>
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
@@ -274,6 +276,15 @@ particles readParticleFile(const std::filesystem::path& file, particleFileInfo& 
             p.velocity[i][d] = u[d];
         }
         p.id[i] = static_cast<std::int64_t>(id->GetTuple1(i));
+        if (!p.position[i].allFinite() || !p.velocity[i].allFinite() || !std::isfinite(pressure->GetTuple1(i)))
+        {
+            std::ostringstream s;
+            s << file.string() << ": particle " << p.id[i] << " (point " << i
+              << " of the file) has a non-finite state: "
+              << "position (" << x[0] << " " << x[1] << "), velocity (" << u[0] << " " << u[1] << "), pressure "
+              << pressure->GetTuple1(i) << " (a particle file from a run that blew up? start from an earlier time)";
+            throw inputError(s.str());
+        }
         const int t = static_cast<int>(type->GetTuple1(i));
         if (t < 0 || t > 2)
         {

@@ -1,12 +1,16 @@
 #include "generation/particleGenerator/particleGenerator.H"
 
+#include "core/memoryUsage.H"
 #include "io/dictionary.H"
 #include "kernel/discretisation.H"
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
 #include <map>
+#include <numbers>
+#include <sstream>
 
 namespace mps
 {
@@ -128,6 +132,61 @@ particleGenerator::particleGenerator(const std::filesystem::path& caseDir)
         dict.getOrDefault<std::string>("walls", "");
     }
     dict.checkUnknownKeys();
+    checkMemory(dict);
+}
+
+double particleGenerator::estimatedParticles() const
+{
+    auto perimeter = [](const std::vector<vector>& points, bool closed)
+    {
+        scalar length = 0.0;
+        for (std::size_t k = 1; k < points.size(); ++k) length += (points[k] - points[k - 1]).norm();
+        if (closed && points.size() > 2) length += (points.front() - points.back()).norm();
+        return length;
+    };
+    auto polygonArea = [](const std::vector<vector>& points)
+    {
+        scalar twice = 0.0;
+        for (std::size_t k = 0, j = points.size() - 1; k < points.size(); j = k++) twice += cross(points[j], points[k]);
+        return 0.5 * std::abs(twice);
+    };
+    auto area = [&](const region& r)
+    {
+        if (r.type == "box") return (r.max - r.min).prod();
+        if (r.type == "circle") return std::numbers::pi * r.radius * r.radius;
+        return polygonArea(r.points);
+    };
+    const scalar thickness = (wallLayers_ + dummyLayers_) * l0_;
+    double total = 0.0;
+    for (const region& r : fluid_) total += area(r);
+    for (const region& r : walls_)
+    {
+        if (r.type == "polyline")
+            total += perimeter(r.points, false) * thickness;
+        else if (r.type == "box")
+            total += std::min(area(r), 2.0 * (r.max - r.min).sum() * thickness);
+        else if (r.type == "circle")
+            total += std::min(area(r), 2.0 * std::numbers::pi * r.radius * thickness);
+        else
+            total += std::min(area(r), perimeter(r.points, true) * thickness);
+    }
+    return total / (l0_ * l0_);
+}
+
+void particleGenerator::checkMemory(const dictionary& dict) const
+{
+    const double memory = double(physicalMemoryBytes());
+    const double particles = estimatedParticles();
+    const double needed = particles * double(solverBytesPerParticle);
+    if (memory <= 0.0 || needed <= memory) return;
+    // The count goes as l0^-2: the finest spacing whose particles fit.
+    const double finest = l0_ * std::sqrt(needed / memory);
+    std::ostringstream s;
+    s << std::setprecision(3) << "keyword 'particleSpacing': " << l0_ << " m would make about " << particles
+      << " particles, which need about " << needed / double(1u << 30) << " GiB in the solver ("
+      << solverBytesPerParticle << " bytes a particle), more than the " << memory / double(1u << 30)
+      << " GiB of memory of this machine; expected a spacing of at least " << finest << " m";
+    dict.fail("particleSpacing", s.str());
 }
 
 bool particleGenerator::inside(const region& r, const vector& x)

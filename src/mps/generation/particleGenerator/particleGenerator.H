@@ -75,6 +75,11 @@ private:
     };
 
     static region readRegion(const dictionary& d, bool wall);
+    //- About how many particles the regions make at spacing l0 (an upper estimate: fluid areas and
+    //  the wall solids to the depth of their layers)
+    double estimatedParticles() const;
+    //- A spacing that would make more particles than the machine can hold is an input error
+    void checkMemory(const dictionary& dict) const;
     //- Is x inside a fluid region
     static bool inside(const region& r, const vector& x);
     //- Depth of x below the surface of a solid, or a negative value if not in it
