@@ -12,6 +12,7 @@ add_executable(unitTests
   unit/dictionaryTest.C
   unit/particleFileTest.C
   unit/fieldRegistryTest.C
+  unit/modelFamiliesTest.C
   unit/neighbourListTest.C
   unit/surfaceTensionTest.C
   unit/auxiliaryCellTest.C
@@ -20,7 +21,8 @@ add_executable(unitTests
   unit/particleGeneratorTest.C
 )
 target_link_libraries(unitTests PRIVATE mpsPressure GTest::gtest)
-target_compile_definitions(unitTests PRIVATE MPS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_compile_definitions(unitTests PRIVATE MPS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  MPS_DOC_DIR="${PROJECT_SOURCE_DIR}/doc")
 set_target_properties(unitTests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 include(GoogleTest)
 gtest_discover_tests(unitTests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
