@@ -13,6 +13,7 @@ add_executable(unitTests
   unit/particleFileTest.C
   unit/fieldRegistryTest.C
   unit/modelFamiliesTest.C
+  unit/pairSumGradientTest.C
   unit/neighbourListTest.C
   unit/surfaceTensionTest.C
   unit/auxiliaryCellTest.C

@@ -40,6 +40,7 @@ add_library(mpsCore
   pressure/gradient/pressureGradient/pressureGradient.C
   pressure/gradient/minimumPressure/minimumPressure.C
   pressure/gradient/plain/plain.C
+  pressure/gradient/pairSum/pairSum.C
   pressure/source/ppeSource/ppeSource.C
   pressure/source/numberDensity/numberDensity.C
   pressure/source/mixed/mixed.C
