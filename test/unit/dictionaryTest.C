@@ -1,6 +1,8 @@
 // Dictionary mistakes are reported with file:line:column, what was found and what was expected.
 #include "io/dictionary.H"
 
+#include "inputErrorOf.H"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -8,34 +10,17 @@
 
 using namespace mps;
 
-namespace
-{
-
-std::string errorOf(const std::function<void()>& f)
-{
-    try
-    {
-        f();
-    }
-    catch (const inputError& e)
-    {
-        return e.what();
-    }
-    return "(no error)";
-}
-
-} // namespace
-
 TEST(dictionary, malformedYamlGivesLine)
 {
-    const auto what = errorOf([] { dictionary::parse("endTime: 1\ndeltaT: [1, 2\nfoo: 3\n", "system/controlDict"); });
+    const auto what =
+        test::inputErrorOf([] { dictionary::parse("endTime: 1\ndeltaT: [1, 2\nfoo: 3\n", "system/controlDict"); });
     EXPECT_NE(what.find("system/controlDict:"), std::string::npos) << what;
     EXPECT_NE(what.find("YAML syntax error"), std::string::npos) << what;
 }
 
 TEST(dictionary, unknownKeyNamesNearestValidKey)
 {
-    const auto what = errorOf(
+    const auto what = test::inputErrorOf(
         []
         {
             const auto d = dictionary::parse("endTime: 1\nwriteIntervall: 0.1\n", "system/controlDict");
@@ -50,7 +35,7 @@ TEST(dictionary, unknownKeyNamesNearestValidKey)
 
 TEST(dictionary, wrongTypeSaysWhatWasExpected)
 {
-    const auto what = errorOf(
+    const auto what = test::inputErrorOf(
         []
         {
             const auto d = dictionary::parse("radii:\n  laplacian: three\n", "system/mpsSchemes");
@@ -65,10 +50,10 @@ TEST(dictionary, wrongTypeSaysWhatWasExpected)
 TEST(dictionary, missingKeyAndBadChoice)
 {
     const auto d = dictionary::parse("stopAt: endtime\n", "system/controlDict");
-    const auto missing = errorOf([&] { d.get<double>("endTime"); });
+    const auto missing = test::inputErrorOf([&] { d.get<double>("endTime"); });
     EXPECT_NE(missing.find("system/controlDict"), std::string::npos) << missing;
     EXPECT_NE(missing.find("endTime"), std::string::npos) << missing;
-    const auto choice = errorOf([&] { d.getChoice("stopAt", {"endTime", "writeNow", "noWriteNow"}); });
+    const auto choice = test::inputErrorOf([&] { d.getChoice("stopAt", {"endTime", "writeNow", "noWriteNow"}); });
     EXPECT_NE(choice.find("system/controlDict:1:9"), std::string::npos) << choice;
     EXPECT_NE(choice.find("endTime"), std::string::npos) << choice;
 }
@@ -80,17 +65,17 @@ TEST(dictionary, listOfChoices)
                                      "system/controlDict");
     const std::vector<std::string> valid{"pressure", "spray", "normal"};
     EXPECT_EQ(d.getChoices("writeFields", valid), (std::vector<std::string>{"pressure", "spray"}));
-    const auto wrong = errorOf([&] { d.getChoices("bad", valid); });
+    const auto wrong = test::inputErrorOf([&] { d.getChoices("bad", valid); });
     EXPECT_NE(wrong.find("system/controlDict:2:17"), std::string::npos) << wrong;
     EXPECT_NE(wrong.find("entry 2"), std::string::npos) << wrong;
     EXPECT_NE(wrong.find("did you mean 'spray'"), std::string::npos) << wrong;
-    const auto notAList = errorOf([&] { d.getChoices("word", valid); });
+    const auto notAList = test::inputErrorOf([&] { d.getChoices("word", valid); });
     EXPECT_NE(notAList.find("expected a list"), std::string::npos) << notAList;
 }
 
 TEST(dictionary, missingFileNamesThePath)
 {
-    const auto what = errorOf([] { dictionary::read("noSuchCase", "system/controlDict"); });
+    const auto what = test::inputErrorOf([] { dictionary::read("noSuchCase", "system/controlDict"); });
     EXPECT_NE(what.find("noSuchCase/system/controlDict"), std::string::npos) << what;
 }
 
@@ -117,11 +102,12 @@ TEST(dictionary, nearestWord)
 // places: a parser alone keeps both and a lookup takes the first.
 TEST(dictionary, keyGivenTwiceNamesBothLines)
 {
-    const auto top = errorOf([] { dictionary::parse("endTime: 1\ndeltaT: 0.1\nendTime: 2\n", "system/controlDict"); });
+    const auto top =
+        test::inputErrorOf([] { dictionary::parse("endTime: 1\ndeltaT: 0.1\nendTime: 2\n", "system/controlDict"); });
     EXPECT_NE(top.find("system/controlDict:3:1: keyword 'endTime' given twice"), std::string::npos) << top;
     EXPECT_NE(top.find("first at system/controlDict:1:1"), std::string::npos) << top;
-    const auto nested =
-        errorOf([] { dictionary::parse("fluid:\n  - {name: a, type: box, name: b}\n", "system/particleDict"); });
+    const auto nested = test::inputErrorOf(
+        [] { dictionary::parse("fluid:\n  - {name: a, type: box, name: b}\n", "system/particleDict"); });
     EXPECT_NE(nested.find("keyword 'name' given twice in sub-dictionary 'fluid[0]'"), std::string::npos) << nested;
     EXPECT_NO_THROW(dictionary::parse("a: {x: 1}\nb: {x: 1}\n", "same key in two dictionaries"));
 }

@@ -14,6 +14,8 @@
 #include "regularisation/particleRegularisation/particleRegularisation.H"
 #include "surfaceTension/surfaceTensionModel/surfaceTensionModel.H"
 
+#include "inputErrorOf.H"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -58,24 +60,9 @@ std::map<std::string, std::set<std::string>> documented()
         if (cells.size() < 3) continue;
         const std::string family = std::regex_replace(cells[0], std::regex("^ +| +$"), "");
         auto& names = families[family];
-        for (std::sregex_iterator m(cells[2].begin(), cells[2].end(), word), end; m != end; ++m)
-            names.insert((*m)[1]);
+        for (std::sregex_iterator m(cells[2].begin(), cells[2].end(), word), end; m != end; ++m) names.insert((*m)[1]);
     }
     return families;
-}
-
-//- The inputError of f, or "" when it throws none
-std::string errorOf(const std::function<void()>& f)
-{
-    try
-    {
-        f();
-    }
-    catch (const inputError& e)
-    {
-        return e.what();
-    }
-    return "";
 }
 
 } // namespace
@@ -107,9 +94,10 @@ TEST(modelFamilies, unknownNameInEachFamilyNamesTheFileLineAndTheValidNames)
           [&](const dictionary& d) { freeSurface::sprayCriterion::New(d.subDict("freeSurface"), 0.01); }}},
         {"surface-tension model",
          {"surfaceTension:\n  model: nomure\n",
-          [&](const dictionary& d) { surfaceTensionModel::New(d, {0.07, 0.01, false}); }}},
-        {"Laplacian",
-         {"laplacian:\n  type: standart\n", [&](const dictionary& d) { laplacianModel::New(d, disc); }}},
+          [&](const dictionary& d) {
+              surfaceTensionModel::New(d, {0.07, 0.01, false});
+          }}},
+        {"Laplacian", {"laplacian:\n  type: standart\n", [&](const dictionary& d) { laplacianModel::New(d, disc); }}},
         {"pressure gradient",
          {"gradient:\n  type: minimumPresure\n", [&](const dictionary& d) { pressureGradient::New(d, disc); }}},
         {"PPE source",
@@ -119,9 +107,10 @@ TEST(modelFamilies, unknownNameInEachFamilyNamesTheFileLineAndTheValidNames)
          {"regularisation:\n  type: colision\n", [&](const dictionary& d) { particleRegularisation::New(d, 0.01); }}},
         {"wave maker",
          {"waveMaker:\n  type: pistn\n  paddle: paddle\n",
-          [&](const dictionary& d) { waveMaker::New(d, {".", p, 0.0, 9.81}); }}},
-        {"absorption",
-         {"absorption:\n  type: dampingZon\n", [&](const dictionary& d) { absorption::New(d); }}},
+          [&](const dictionary& d) {
+              waveMaker::New(d, {".", p, 0.0, 9.81});
+          }}},
+        {"absorption", {"absorption:\n  type: dampingZon\n", [&](const dictionary& d) { absorption::New(d); }}},
         {"function object",
          {"functions:\n  gauges: {type: waveGauge, x: [1.0]}\n",
           [&](const dictionary& d) { functionObject::New(d, context); }}},
@@ -131,8 +120,8 @@ TEST(modelFamilies, unknownNameInEachFamilyNamesTheFileLineAndTheValidNames)
         const auto c = cases.find(family);
         ASSERT_NE(c, cases.end()) << "no unknown-name check for the family '" << family << "'";
         const auto& [text, select] = c->second;
-        const std::string what = errorOf([&, &text = text, &select = select]
-                                         { select(dictionary::parse(text, schemes)); });
+        const std::string what =
+            test::inputErrorOf([&, &text = text, &select = select] { select(dictionary::parse(text, schemes)); });
         EXPECT_NE(what.find(schemes + ":2:"), std::string::npos) << family << ": " << what;
         EXPECT_NE(what.find("unknown " + family + " '"), std::string::npos) << family << ": " << what;
         EXPECT_NE(what.find("did you mean '"), std::string::npos) << family << ": " << what;

@@ -118,6 +118,22 @@ public:
         return model;
     }
 
+    //- The model of parent's sub-dictionary `entry` (empty when absent), named by its `key`
+    //  (defaultName when absent), for the families whose models are built from that dictionary and
+    //  `rest`. The sub-dictionary's keys are checked once the model has read its own; a `none`
+    //  leaves them unread, for when the model is switched on again.
+    template <class... Rest>
+    static std::unique_ptr<Base> select(const dictionary& parent, const std::string& entry, const std::string& key,
+                                        const std::string& defaultName, Rest&&... rest)
+    {
+        const dictionary dict = parent.subDictOrEmpty(entry);
+        std::unique_ptr<Base> model =
+            New(dict.getOrDefault<std::string>(key, defaultName), dict, key, dict, std::forward<Rest>(rest)...);
+        if (!model) dict.allowAll();
+        dict.checkUnknownKeys();
+        return model;
+    }
+
 private:
     static std::map<std::string, constructor>& entries()
     {

@@ -14,12 +14,7 @@ std::unique_ptr<particleRegularisation> particleRegularisation::New(const dictio
         schemes.fail("collision", "keyword 'collision': the collision model is a particle regularisation now; write "
                                   "'regularisation: {type: collision, distance: ..., restitution: ...}' (type: none "
                                   "switches it off)");
-    const dictionary dict = schemes.subDictOrEmpty("regularisation");
-    auto model = table::New(dict.getOrDefault<std::string>("type", "collision"), dict, "type", dict, l0);
-    // Switched off, the model's entries stay in the file for when it is switched on again.
-    if (!model) dict.allowAll();
-    dict.checkUnknownKeys();
-    return model;
+    return table::select(schemes, "regularisation", "type", "collision", l0);
 }
 
 } // namespace mps

@@ -46,12 +46,8 @@ void circleFit::computeCurvature(particles& p, const neighbourList& list, const 
     forEachParticle(n,
                     [&](std::size_t i)
                     {
-                        curvature[i] = 0.0;
-                        normals[i] = vector::Zero();
-                        if (!layer[i] || !isFluid(i)) return;
-                        const vector normal = countNormal(p, list, i);
+                        const vector normal = startParticle(p, list, layer, i, curvature, normals);
                         if (normal == vector::Zero()) return;
-                        normals[i] = normal;
 
                         // The outermost particle of each tangential bin, in units of l0.
                         const vector outward = -normal;

@@ -74,12 +74,8 @@ void nomura::computeCurvature(particles& p, const neighbourList& list, const std
     forEachParticle(n,
                     [&](std::size_t i)
                     {
-                        curvature[i] = 0.0;
-                        normals[i] = vector::Zero();
-                        if (!layer[i] || !isFluid(i)) return;
-                        const vector normal = countNormal(p, list, i);
+                        const vector normal = startParticle(p, list, layer, i, curvature, normals);
                         if (normal == vector::Zero()) return;
-                        normals[i] = normal;
                         int count2 = 0;
                         for (const std::int32_t j : list.neighbours(i))
                         {

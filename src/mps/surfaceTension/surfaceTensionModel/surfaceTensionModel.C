@@ -17,12 +17,7 @@ const surfaceTensionModel::table::add<noModel> registration("none");
 
 std::unique_ptr<surfaceTensionModel> surfaceTensionModel::New(const dictionary& schemes, const context& c)
 {
-    const dictionary dict = schemes.subDictOrEmpty("surfaceTension");
-    auto model = table::New(dict.getOrDefault<std::string>("model", "none"), dict, "model", dict, c);
-    // Switched off, the model's entries stay in the file for when it is switched on again.
-    if (!model) dict.allowAll();
-    dict.checkUnknownKeys();
-    return model;
+    return table::select(schemes, "surfaceTension", "model", "none", c);
 }
 
 surfaceTensionModel::surfaceTensionModel(const dictionary& dict, const context& c, scalar defaultLayerThickness)
@@ -76,6 +71,17 @@ vector surfaceTensionModel::countNormal(const particles& p, const neighbourList&
     const scalar magnitude = gradient.norm();
     if (magnitude == 0.0) return vector::Zero();
     return gradient / magnitude;
+}
+
+vector surfaceTensionModel::startParticle(const particles& p, const neighbourList& list,
+                                          const std::vector<std::uint8_t>& layer, std::size_t i,
+                                          std::vector<scalar>& curvature, std::vector<vector>& normals) const
+{
+    curvature[i] = 0.0;
+    normals[i] = vector::Zero();
+    if (!layer[i] || p.type[i] != particleType::fluid) return vector::Zero();
+    normals[i] = countNormal(p, list, i);
+    return normals[i];
 }
 
 void surfaceTensionModel::addFields(particles& p) const

@@ -101,6 +101,12 @@ protected:
     //  not change (no direction: no force)
     vector countNormal(const particles& p, const neighbourList& list, std::size_t i) const;
 
+    //- The start of computeCurvature for particle i: its curvature and normal cleared, and for a
+    //  fluid particle of the layer its normal (countNormal) set and returned; zero when the model
+    //  has nothing to compute for it
+    vector startParticle(const particles& p, const neighbourList& list, const std::vector<std::uint8_t>& layer,
+                         std::size_t i, std::vector<scalar>& curvature, std::vector<vector>& normals) const;
+
     scalar sigma_;
     scalar l0_;
     //- re_st [m]

@@ -5,10 +5,7 @@ namespace mps
 
 std::unique_ptr<laplacianModel> laplacianModel::New(const dictionary& schemes, const kernel::discretisation& disc)
 {
-    const dictionary dict = schemes.subDictOrEmpty("laplacian");
-    auto model = table::New(dict.getOrDefault<std::string>("type", "standard"), dict, "type", dict, disc);
-    dict.checkUnknownKeys();
-    return model;
+    return table::select(schemes, "laplacian", "type", "standard", disc);
 }
 
 } // namespace mps
