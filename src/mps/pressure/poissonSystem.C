@@ -196,8 +196,10 @@ poissonSystem assemble(const particles& p, const neighbourList& list, const lapl
                         for (std::size_t e = 0; e < neighbours.size(); ++e)
                         {
                             const std::int32_t j = neighbours[e];
-                            if (!couples(i, j)) continue;
                             const scalar a = pairCoefficient[e];
+                            // A non-zero coefficient is a coupled pair; a zero one is tested, so that
+                            // the entries are those the row lengths counted.
+                            if (a == 0.0 && !couples(i, j)) continue;
                             diagonal += a;
                             if (!dirichlet[i] && isUnknown(j))
                             {

@@ -28,6 +28,7 @@ Description
 #include "kernel/discretisation.H"
 #include "neighbour/neighbourList.H"
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -57,7 +58,7 @@ public:
                        std::vector<vector>& result) const = 0;
 
     //- a_ij of particle i for each of its neighbours, in list order, into a (room for all of them);
-    //  zero for a neighbour that does not couple (a dummy, beyond the radius, at r = 0)
+    //  zero for every neighbour that does not couple (a dummy, at or beyond the radius, at r = 0)
     virtual void pairCoefficients(const particles& p, std::span<const std::int32_t> neighbours, std::size_t i,
                                   scalar* a) const = 0;
 
@@ -88,10 +89,13 @@ public:
     {
         const Model& model = static_cast<const Model&>(*this);
         const scalar c = model.coefficient();
+        const scalar re2 = model.radius() * model.radius();
         for (std::size_t k = 0; k < neighbours.size(); ++k)
         {
             const std::int32_t j = neighbours[k];
-            a[k] = p.type[j] == particleType::dummy ? 0.0 : c * model.weight((p.position[j] - p.position[i]).norm());
+            // The list reaches beyond the radius (skin, larger radii): those pairs cost no root.
+            const scalar r2 = (p.position[j] - p.position[i]).squaredNorm();
+            a[k] = p.type[j] == particleType::dummy || !(r2 < re2) ? 0.0 : c * model.weight(std::sqrt(r2));
         }
     }
 
