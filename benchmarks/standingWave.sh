@@ -77,6 +77,9 @@ want plainGradientCollision0.85 && variant plainGradientCollision0.85 0.02 's/ty
 want plainGradientCollision0.85-restitution1 && variant plainGradientCollision0.85-restitution1 0.02 's/type: minimumPressure/type: plain/; s/distance: 0.5 /distance: 0.85 /; s/restitution: 0.2/restitution: 1.0/' ""
 want plainGradientCollision0.85-relaxation0.05 && variant plainGradientCollision0.85-relaxation0.05 0.02 's/type: minimumPressure/type: plain/; s/distance: 0.5 /distance: 0.85 /; s/relaxation: 0.2 /relaxation: 0.05 /' ""
 want plainGradient && variant plainGradient 0.02 's/type: minimumPressure/type: plain/' ""
+# The momentum-conserving pair form p_i + p_j (gradient type pairSum)
+want pairSumGradient && variant pairSumGradient 0.02 's/type: minimumPressure/type: pairSum/' ""
+want stillWater-pairSumGradient && variant stillWater-pairSumGradient 0 's/type: minimumPressure/type: pairSum/' ""
 # Still water: where the kinetic energy and the rise of K + P come from
 want stillWater-beta0.90 && variant stillWater-beta0.90 0 's/beta: 0.97/beta: 0.90/' ""
 want stillWater-noCollision && variant stillWater-noCollision 0 's/type: collision/type: none/' ""
