@@ -86,12 +86,11 @@ stepRollback::state mpsSolver::currentState() const
 
 void mpsSolver::restore(const stepRollback::state& s)
 {
-    // Not the acceleration: the step that broke its limit measured it, and the repeated step
-    // takes its shorter deltaT from it.
     particles_ = s.particles;
     time_ = s.time;
     index_ = s.index;
     unfittedDeltaT_ = s.unfittedDeltaT;
+    maxAcceleration_ = s.maxAcceleration;
 }
 
 int mpsSolver::run()
@@ -149,7 +148,10 @@ int mpsSolver::run()
                                      + " times with a shorter deltaT and still broke the limit");
                     std::cout << "--> step repeated with a shorter deltaT: " << s.str() << "\n\n";
                     ++statistics_.rejectedSteps;
+                    // The repeated step takes its shorter deltaT from the acceleration this one measured.
+                    const scalar measured = maxAcceleration_;
                     restore(rollback_.saved());
+                    maxAcceleration_ = measured;
                     continue;
                 }
                 if (checkParticles() > 0) updateNeighbours(false);

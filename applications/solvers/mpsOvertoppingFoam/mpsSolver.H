@@ -91,7 +91,7 @@ private:
     std::size_t checkParticles();
     //- Did the step just taken accelerate the water more than its dt allows (adjustTimeStep on)?
     bool tooStiff() const;
-    //- The state the step starts from, and going back to it (all but the acceleration)
+    //- The state the step starts from, and going back to it
     stepRollback::state currentState() const;
     void restore(const stepRollback::state& s);
     void writeFields();

@@ -52,10 +52,8 @@ void mpsSolver::writeLastGoodState()
     if (rollback_.written()) return;
     const stepRollback::state now = currentState();
     restore(rollback_.saved());
-    maxAcceleration_ = rollback_.saved().maxAcceleration;
     writeFields();
     restore(now);
-    maxAcceleration_ = now.maxAcceleration;
     rollback_.markWritten();
 }
 

@@ -35,24 +35,24 @@ struct csvColumns : fieldVisitor
         header.push_back(name);
         cells.push_back([&v](std::size_t i) { return std::to_string(static_cast<long long>(v[i])); });
     }
-    void visit(const std::string& name, const fieldOptions&, std::vector<std::uint8_t>& v) override
+    void visit(const std::string& name, const fieldOptions&, const std::vector<std::uint8_t>& v) override
     {
         integers(name, v);
     }
-    void visit(const std::string& name, const fieldOptions&, std::vector<std::int32_t>& v) override
+    void visit(const std::string& name, const fieldOptions&, const std::vector<std::int32_t>& v) override
     {
         integers(name, v);
     }
-    void visit(const std::string& name, const fieldOptions&, std::vector<std::int64_t>& v) override
+    void visit(const std::string& name, const fieldOptions&, const std::vector<std::int64_t>& v) override
     {
         integers(name, v);
     }
-    void visit(const std::string& name, const fieldOptions&, std::vector<scalar>& v) override
+    void visit(const std::string& name, const fieldOptions&, const std::vector<scalar>& v) override
     {
         header.push_back(name);
         cells.push_back([&v](std::size_t i) { return number(v[i]); });
     }
-    void visit(const std::string& name, const fieldOptions&, std::vector<vector>& v) override
+    void visit(const std::string& name, const fieldOptions&, const std::vector<vector>& v) override
     {
         const char* axis[] = {"_x", "_y", "_z"};
         for (int d = 0; d < nDim; ++d)
@@ -104,7 +104,7 @@ int main(int argc, char* argv[])
     try
     {
         particleFileInfo info;
-        particles p = readParticleFile(caseDir / time / "particles.vtp", info);
+        const particles p = readParticleFile(caseDir / time / "particles.vtp", info);
         const std::filesystem::path file =
             output.empty() ? caseDir / time / "particles.csv" : std::filesystem::path(output);
         std::ofstream out(file);

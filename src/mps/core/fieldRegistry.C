@@ -48,7 +48,7 @@ std::vector<std::string> fieldRegistry::writtenNames() const
     return names;
 }
 
-void fieldRegistry::visit(fieldVisitor& visitor)
+void fieldRegistry::visit(fieldVisitor& visitor) const
 {
     for (const auto& e : entries_) e->accept(visitor);
 }

@@ -52,11 +52,14 @@ class fieldVisitor
 {
 public:
     virtual ~fieldVisitor() = default;
-    virtual void visit(const std::string& name, const fieldOptions& options, std::vector<std::uint8_t>& values) = 0;
-    virtual void visit(const std::string& name, const fieldOptions& options, std::vector<std::int32_t>& values) = 0;
-    virtual void visit(const std::string& name, const fieldOptions& options, std::vector<std::int64_t>& values) = 0;
-    virtual void visit(const std::string& name, const fieldOptions& options, std::vector<scalar>& values) = 0;
-    virtual void visit(const std::string& name, const fieldOptions& options, std::vector<vector>& values) = 0;
+    virtual void visit(const std::string& name, const fieldOptions& options,
+                       const std::vector<std::uint8_t>& values) = 0;
+    virtual void visit(const std::string& name, const fieldOptions& options,
+                       const std::vector<std::int32_t>& values) = 0;
+    virtual void visit(const std::string& name, const fieldOptions& options,
+                       const std::vector<std::int64_t>& values) = 0;
+    virtual void visit(const std::string& name, const fieldOptions& options, const std::vector<scalar>& values) = 0;
+    virtual void visit(const std::string& name, const fieldOptions& options, const std::vector<vector>& values) = 0;
 };
 
 //- The zero of a field's value type (Eigen's vectors are not zeroed by T{})
@@ -102,7 +105,7 @@ public:
     std::vector<std::string> writtenNames() const;
 
     //- Every field, in the order they were added
-    void visit(fieldVisitor& visitor);
+    void visit(fieldVisitor& visitor) const;
 
     //- Fields read from a file that no model has added since: dropped (a case that no longer
     //  computes them does not write them on)
@@ -124,7 +127,7 @@ private:
         virtual void appendZero() = 0;
         virtual void permute(const std::vector<std::int32_t>& order) = 0;
         virtual void zero() = 0;
-        virtual void accept(fieldVisitor& visitor) = 0;
+        virtual void accept(fieldVisitor& visitor) const = 0;
         std::string name;
         fieldOptions options;
         //- Added by a model (not only read from a file)
@@ -153,7 +156,7 @@ private:
             for (std::size_t k = 0; k < order.size(); ++k) values[k] = old[order[k]];
         }
         void zero() override { std::fill(values.begin(), values.end(), zeroOf<T>()); }
-        void accept(fieldVisitor& visitor) override { visitor.visit(name, options, values); }
+        void accept(fieldVisitor& visitor) const override { visitor.visit(name, options, values); }
     };
 
     entry* entryOf(const std::string& name) const;

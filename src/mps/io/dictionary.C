@@ -463,6 +463,11 @@ std::vector<dictionary> dictionary::getList(const std::string& key) const
     return result;
 }
 
+void dictionary::rejectRenamed(const std::string& oldKey, const std::string& howItIsWrittenNow) const
+{
+    if (found(oldKey)) fail(oldKey, "keyword '" + oldKey + "': " + howItIsWrittenNow);
+}
+
 void dictionary::allowAll() const
 {
     for (auto it = node_.begin(); it != node_.end(); ++it) allow(it->first.Scalar());

@@ -96,6 +96,10 @@ public:
     //- Take every key of the file as known, unread (the entries of a model switched off)
     void allowAll() const;
 
+    //- An entry of an earlier version of the case format is an error at it, `howItIsWrittenNow`
+    //  after its name (nothing when the file does not have it)
+    void rejectRenamed(const std::string& oldKey, const std::string& howItIsWrittenNow) const;
+
     //- "file:line:column" of this dictionary or of one of its keys
     std::string where() const;
     std::string where(const std::string& key) const;

@@ -113,23 +113,23 @@ struct fieldWriter : fieldVisitor
     {
         return o.restart || (o.written && chosen(name));
     }
-    void visit(const std::string& name, const fieldOptions& o, std::vector<std::uint8_t>& v) override
+    void visit(const std::string& name, const fieldOptions& o, const std::vector<std::uint8_t>& v) override
     {
         if (writes(name, o)) addScalarArray<vtkUnsignedCharArray>(pd, name.c_str(), v);
     }
-    void visit(const std::string& name, const fieldOptions& o, std::vector<std::int32_t>& v) override
+    void visit(const std::string& name, const fieldOptions& o, const std::vector<std::int32_t>& v) override
     {
         if (writes(name, o)) addScalarArray<vtkTypeInt32Array>(pd, name.c_str(), v);
     }
-    void visit(const std::string& name, const fieldOptions& o, std::vector<std::int64_t>& v) override
+    void visit(const std::string& name, const fieldOptions& o, const std::vector<std::int64_t>& v) override
     {
         if (writes(name, o)) addScalarArray<vtkTypeInt64Array>(pd, name.c_str(), v);
     }
-    void visit(const std::string& name, const fieldOptions& o, std::vector<scalar>& v) override
+    void visit(const std::string& name, const fieldOptions& o, const std::vector<scalar>& v) override
     {
         if (writes(name, o)) addScalarArray<vtkDoubleArray>(pd, name.c_str(), v);
     }
-    void visit(const std::string& name, const fieldOptions& o, std::vector<vector>& v) override
+    void visit(const std::string& name, const fieldOptions& o, const std::vector<vector>& v) override
     {
         if (writes(name, o)) addVectorArray(pd, name.c_str(), v);
     }
@@ -215,7 +215,7 @@ void writeParticleFile(const std::filesystem::path& file, const particles& p, co
     if (chosen("numberDensity")) addScalarArray<vtkDoubleArray>(pd, "numberDensity", p.numberDensity);
     if (chosen("freeSurface")) addScalarArray<vtkUnsignedCharArray>(pd, "freeSurface", p.freeSurface);
     fieldWriter fieldArrays{pd, chosen};
-    const_cast<fieldRegistry&>(p.fields).visit(fieldArrays);
+    p.fields.visit(fieldArrays);
 
     vtkFieldData* fd = poly->GetFieldData();
     addFieldScalars(fd, "TimeValue", {info.time});

@@ -5,10 +5,8 @@ namespace mps
 
 std::unique_ptr<absorption> absorption::New(const dictionary& waveProperties)
 {
-    if (waveProperties.found("dampingZone"))
-        waveProperties.fail("dampingZone", "keyword 'dampingZone': the damping zone is an absorption model now; "
-                                           "write 'absorption: {type: dampingZone, start: ..., end: ..., strength: "
-                                           "...}'");
+    waveProperties.rejectRenamed("dampingZone", "the damping zone is an absorption model now; write 'absorption: "
+                                                "{type: dampingZone, start: ..., end: ..., strength: ...}'");
     if (!waveProperties.found("absorption")) return nullptr;
     const dictionary d = waveProperties.subDict("absorption");
     auto model = table::New(d.get<std::string>("type"), d, "type", d);

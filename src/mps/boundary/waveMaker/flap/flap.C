@@ -16,7 +16,8 @@ flap::flap(const dictionary& dict, const context& c)
     : waveMaker(dict, c), wave_(regularWave::read(dict, c.g, waveTheory::flapTransfer)),
       hinge_(dict.get<vector>("hinge"))
 {
-    signal_ = std::make_unique<regularSignal>(0.5 * wave_.stroke, wave_.period, wave_.rampTime);
+    signal_ = wave_.signal();
+    motion_ = "flap (" + wave_.text() + ")";
 }
 
 scalar flap::angle(scalar t) const { return std::atan(signal_->value(t) / wave_.depth); }

@@ -36,7 +36,6 @@ public:
 
 protected:
     vector restPosition(const vector& x, scalar t) const override;
-    std::string motion() const override { return "flap (" + wave_.text() + ")"; }
 
 private:
     //- theta(t) and its rate

@@ -61,10 +61,11 @@ namespace
 const waveMaker::table::add<paddleFile> registration("paddleFile");
 }
 
-paddleFile::paddleFile(const dictionary& dict, const context& c)
-    : piston(dict, c, signalOnly{}), file_(dict.get<std::string>("file"))
+paddleFile::paddleFile(const dictionary& dict, const context& c) : piston(dict, c, signalOnly{})
 {
-    signal_ = std::make_unique<tableSignal>(c.caseDir / file_);
+    const std::string file = dict.get<std::string>("file");
+    signal_ = std::make_unique<tableSignal>(c.caseDir / file);
+    motion_ = "paddleFile (" + file + ")";
 }
 
 } // namespace mps::waveMakers

@@ -46,12 +46,6 @@ class paddleFile : public piston
 {
 public:
     paddleFile(const dictionary& dict, const context& c);
-
-protected:
-    std::string motion() const override { return "paddleFile (" + file_ + ")"; }
-
-private:
-    std::string file_;
 };
 
 } // namespace mps::waveMakers

@@ -56,6 +56,11 @@ regularWave regularWave::read(const dictionary& d, scalar g, scalar (*transferFu
     return w;
 }
 
+std::unique_ptr<paddleSignal> regularWave::signal() const
+{
+    return std::make_unique<regularSignal>(0.5 * stroke, period, rampTime);
+}
+
 std::string regularWave::text() const
 {
     std::ostringstream text;

@@ -13,6 +13,7 @@ Description
 
 #include "core/types.H"
 
+#include <memory>
 #include <string>
 
 namespace mps
@@ -54,6 +55,9 @@ struct regularWave
 
     //- "regular waves H = ..., T = ..., h = ...: L = ..., kh = ..., H/S = ..., stroke S = ..., ramp ..."
     std::string text() const;
+
+    //- The paddle signal of this wave: S/2 sin(omega t) under the ramp
+    std::unique_ptr<paddleSignal> signal() const;
 };
 
 //- A positive, finite number of the dictionary (an inputError otherwise)

@@ -10,10 +10,11 @@ namespace
 const waveMaker::table::add<piston> registration("piston");
 }
 
-piston::piston(const dictionary& dict, const context& c)
-    : waveMaker(dict, c), wave_(regularWave::read(dict, c.g, waveTheory::pistonTransfer))
+piston::piston(const dictionary& dict, const context& c) : waveMaker(dict, c)
 {
-    signal_ = std::make_unique<regularSignal>(0.5 * wave_.stroke, wave_.period, wave_.rampTime);
+    const regularWave wave = regularWave::read(dict, c.g, waveTheory::pistonTransfer);
+    signal_ = wave.signal();
+    motion_ = "piston (" + wave.text() + ")";
 }
 
 } // namespace mps::waveMakers

@@ -42,10 +42,6 @@ protected:
     piston(const dictionary& dict, const context& c, signalOnly) : waveMaker(dict, c) {}
 
     vector restPosition(const vector& x, scalar t) const override { return x - vector(signal_->value(t), 0.0); }
-    std::string motion() const override { return "piston (" + wave_.text() + ")"; }
-
-private:
-    regularWave wave_;
 };
 
 } // namespace mps::waveMakers

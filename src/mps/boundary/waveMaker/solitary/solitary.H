@@ -55,12 +55,6 @@ class solitary : public piston
 {
 public:
     solitary(const dictionary& dict, const context& c);
-
-protected:
-    std::string motion() const override { return motion_; }
-
-private:
-    std::string motion_;
 };
 
 } // namespace mps::waveMakers

@@ -27,7 +27,7 @@ waveMaker::waveMaker(const dictionary& d, const context& c) : paddle_(d.get<std:
     region_ = std::int32_t(it - c.p.regionNames.begin());
 }
 
-std::string waveMaker::description() const { return "paddle '" + paddle_ + "', " + motion(); }
+std::string waveMaker::description() const { return "paddle '" + paddle_ + "', " + motion_; }
 
 void waveMaker::setRestPositions(const particles& p, scalar t)
 {

@@ -76,10 +76,11 @@ public:
 protected:
     //- The rest position of the paddle point that is at x at time t
     virtual vector restPosition(const vector& x, scalar t) const = 0;
-    //- The model and its motion, for the log
-    virtual std::string motion() const = 0;
 
+    //- Set by the model's constructor: the signal that drives the paddle, and the model and its
+    //  motion for the log
     std::unique_ptr<paddleSignal> signal_;
+    std::string motion_;
 
 private:
     std::string paddle_;
