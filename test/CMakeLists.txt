@@ -14,6 +14,7 @@ add_executable(unitTests
   unit/fieldRegistryTest.C
   unit/modelFamiliesTest.C
   unit/pairSumGradientTest.C
+  unit/regularisedOperatorsTest.C
   unit/neighbourListTest.C
   unit/surfaceTensionTest.C
   unit/auxiliaryCellTest.C

@@ -21,6 +21,7 @@ add_library(mpsCore
   surfaceTension/circleFit/circleFit.C
   regularisation/particleRegularisation/particleRegularisation.C
   regularisation/collision/collision.C
+  regularisation/shifting/shifting.C
   boundary/waveMaker/waveTheory/waveTheory.C
   boundary/waveMaker/paddleSignal/paddleSignal.C
   boundary/waveMaker/waveMaker/waveMaker.C
@@ -40,6 +41,7 @@ add_library(mpsCore
   pressure/gradient/pressureGradient/pressureGradient.C
   pressure/gradient/minimumPressure/minimumPressure.C
   pressure/gradient/plain/plain.C
+  pressure/gradient/corrected/corrected.C
   pressure/gradient/pairSum/pairSum.C
   pressure/source/ppeSource/ppeSource.C
   pressure/source/numberDensity/numberDensity.C

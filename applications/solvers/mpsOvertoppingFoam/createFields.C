@@ -131,6 +131,9 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
         std::cout << " " << f->name() << " (" << f->file().lexically_relative(caseDir_).string() << ")";
     std::cout << (functionObjects_.empty() ? " none\n" : "\n")
               << "Surface tension: " << (surfaceTension_ ? surfaceTension_->description() : std::string("none")) << "\n"
-              << "Pressure solver: " << projection_->solver().description() << ", tolerance "
+              << "Pressure step: on the "
+              << (projection_->onPredictedPositions() ? "predicted positions r* = r + dt u*"
+                                                      : "start-of-step positions r^n (r = r^n + dt u after it)")
+              << "\nPressure solver: " << projection_->solver().description() << ", tolerance "
               << projection_->solver().tolerance() << "\n\n";
 }

@@ -24,6 +24,8 @@ void mpsSolver::predictor()
             laplacian_->apply(particles_, list_, particles_.velocity, lapU);
         }
         const scalar dt = deltaT_;
+        // r* = r + dt u*, unless the pressure step is taken on the start-of-step positions.
+        const bool predict = projection_->onPredictedPositions() && !absorption_;
         const std::vector<vector>* tension = surfaceTension_ ? &surfaceTension_->acceleration(particles_) : nullptr;
         forEachParticle(particles_.size(),
                         [&](std::size_t i)
@@ -33,7 +35,7 @@ void mpsSolver::predictor()
                             if (!lapU.empty()) a += props_.nu * lapU[i];
                             if (tension) a += (*tension)[i];
                             particles_.velocity[i] += dt * a;
-                            if (!absorption_) particles_.position[i] += dt * particles_.velocity[i];
+                            if (predict) particles_.position[i] += dt * particles_.velocity[i];
                         });
     }
     if (absorption_)
@@ -42,16 +44,17 @@ void mpsSolver::predictor()
         phaseTimers::scope timer(timers_, phaseTimers::absorption);
         absorption_->apply(particles_, deltaT_);
         const scalar dt = deltaT_;
-        forEachParticle(particles_.size(),
-                        [&](std::size_t i)
-                        {
-                            if (particles_.type[i] == particleType::fluid)
-                                particles_.position[i] += dt * particles_.velocity[i];
-                        });
+        if (projection_->onPredictedPositions())
+            forEachParticle(particles_.size(),
+                            [&](std::size_t i)
+                            {
+                                if (particles_.type[i] == particleType::fluid)
+                                    particles_.position[i] += dt * particles_.velocity[i];
+                            });
     }
     if (regularisation_)
     {
         phaseTimers::scope timer(timers_, phaseTimers::explicitTerms);
-        regularisation_->apply(particles_, nearList(), deltaT_);
+        regularisation_->apply(particles_, nearList(), deltaT_, projection_->onPredictedPositions());
     }
 }

@@ -26,6 +26,14 @@ projection::projection(const dictionary& schemes, const kernel::discretisation& 
 {
     const dictionary dict = schemes.subDictOrEmpty("pressurePoisson");
     source_ = ppeSource::New(dict, disc);
+    const std::string configuration = dict.getOrDefault<std::string>("configuration", "predicted");
+    if (configuration != "predicted" && configuration != "startOfStep")
+        dict.fail("configuration",
+                  "keyword 'configuration': expected predicted or startOfStep, not '" + configuration + "'");
+    onPredictedPositions_ = configuration == "predicted";
+    if (!onPredictedPositions_ && !source_->usesVelocity())
+        dict.fail("configuration", "configuration startOfStep needs a source that sees the velocity (source: mixed "
+                                   "or higherOrder); the number density at the start of the step holds nothing of u*");
     compressibility_ = dict.getOrDefault<double>("compressibility", 0.45e-9);
     clipNegativePressure_ = dict.getOrDefault<bool>("clipNegativePressure", true);
     if (!(compressibility_ >= 0.0 && std::isfinite(compressibility_)))
@@ -121,17 +129,18 @@ void projection::solve(particles& p, const neighbourList& list, scalar dt, scala
 
 void projection::correct(particles& p, const neighbourList& nearList, scalar dt) const
 {
-    // u' = -(dt/rho) <grad p>,  u = u* + u',  r = r* + dt u'
+    // u' = -(dt/rho) <grad p>,  u = u* + u';  r = r* + dt u' = r^n + dt u, or r = r^n + dt u
     std::vector<vector> gradP;
     gradient_->apply(p, nearList, p.pressure, gradP);
     const scalar factor = -dt / rho_;
+    const bool onPredicted = onPredictedPositions_;
     forEachParticle(p.size(),
                     [&](std::size_t i)
                     {
                         if (p.type[i] != particleType::fluid) return;
                         const vector du = factor * gradP[i];
                         p.velocity[i] += du;
-                        p.position[i] += dt * du;
+                        p.position[i] += dt * (onPredicted ? du : p.velocity[i]);
                     });
 }
 

@@ -4,7 +4,7 @@ Class
 
 Description
     The pressure step of MPS (Koshizuka & Oka 1996), in one object: from the
-    predicted state (positions r*, velocities u*)
+    predicted velocities u*, on the positions of its configuration
 
         1. the number density n* and the free-surface particles (the
            criterion's delta0: the Dirichlet set, p = 0);
@@ -12,11 +12,23 @@ Description
            and its source from the source model (poissonSystem);
         3. the solve (a linearSolver: Belos and Ifpack2/MueLu), warm-started
            from the last pressure, negative pressures clipped when asked;
-        4. the correction u = u* + u', r = r* + dt u', u' = -(dt/rho) <grad p>
-           with the pressure-gradient model.
+        4. the correction u = u* + u', u' = -(dt/rho) <grad p> with the
+           pressure-gradient model, and the positions.
+
+    The configuration says where the step is taken:
+      - predicted (Koshizuka & Oka): on r* = r + dt u*, which the predictor
+        has moved the particles to; then r = r* + dt u'. A gravity wave
+        feels its restoring pressure at the predicted surface, which damps
+        it (doc/waves.md).
+      - startOfStep (the projection of Cummins & Rudman 1999, symplectic
+        Euler in time): on the positions r^n at the start of the step, which
+        the predictor leaves where they are; then r = r^n + dt u. Needs a
+        source that sees u* (mixed, higherOrder): n at r^n holds nothing of
+        it.
 
     Usage (system/mpsSchemes)
         pressurePoisson:
+          configuration: predicted     # predicted | startOfStep
           source: numberDensity        # the source model (ppeSource) and its entries
           compressibility: 0.45e-9     # alpha [1/Pa]: alpha rho/dt^2 p added to -lap p
           clipNegativePressure: true   # negative pressures set to 0 after the solve
@@ -66,12 +78,15 @@ public:
                const freeSurface::freeSurfaceCriterion& criterion, std::unique_ptr<linearSolver> solver, scalar rho);
     ~projection();
 
-    //- The pressure step at r*, u* over dt to `time`: p.numberDensity, p.freeSurface and
+    //- The pressure step at r* (or r^n), u* over dt to `time`: p.numberDensity, p.freeSurface and
     //  p.pressure of the step, velocities and positions of fluid particles corrected. nearList
     //  reaches the number-density and gradient radii, list the Laplacian's. Throws blowUp when
     //  the solve breaks down.
     void apply(particles& p, const neighbourList& nearList, const neighbourList& list, scalar dt, scalar time,
                phaseTimers& timers);
+
+    //- Is the step taken on the predicted positions r* (else on the start-of-step ones)?
+    bool onPredictedPositions() const { return onPredictedPositions_; }
 
     const statistics& solves() const { return statistics_; }
     const linearSolver& solver() const { return *solver_; }
@@ -90,6 +105,7 @@ private:
     //- alpha [1/Pa]
     scalar compressibility_;
     bool clipNegativePressure_;
+    bool onPredictedPositions_;
     statistics statistics_;
     bool warnedEnclosedWater_ = false;
 };

@@ -36,7 +36,7 @@ std::string collision::description() const
     return "collision, distance " + dictionary::text(distance_) + " m, restitution " + dictionary::text(restitution_);
 }
 
-std::size_t collision::apply(particles& p, const neighbourList& list, scalar dt) const
+std::size_t collision::apply(particles& p, const neighbourList& list, scalar dt, bool predicted) const
 {
     const std::vector<vector> before(p.velocity);
     std::vector<std::uint8_t> collided(p.size(), 0);
@@ -79,7 +79,7 @@ std::size_t collision::apply(particles& p, const neighbourList& list, scalar dt)
                     {
                         if (!collided[i]) return;
                         p.velocity[i] += changes[i];
-                        p.position[i] += dt * changes[i];
+                        if (predicted) p.position[i] += dt * changes[i];
                     });
     return std::accumulate(collided.begin(), collided.end(), std::size_t(0));
 }

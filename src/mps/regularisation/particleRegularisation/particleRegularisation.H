@@ -42,8 +42,10 @@ public:
     virtual ~particleRegularisation() = default;
 
     //- Correct the velocities and positions of the fluid particles over dt; the list reaches
-    //  reach(). Returns the number of particles corrected.
-    virtual std::size_t apply(particles& p, const neighbourList& list, scalar dt) const = 0;
+    //  reach(). predicted: the positions are r* = r + dt u*, and move with a change of u*; else
+    //  they are the start-of-step ones, which a change of u* does not move (the pressure step
+    //  moves them with the whole velocity). Returns the number of particles corrected.
+    virtual std::size_t apply(particles& p, const neighbourList& list, scalar dt, bool predicted) const = 0;
 
     //- Distance the list handed to apply() must reach [m]
     virtual scalar reach() const = 0;

@@ -33,6 +33,7 @@ class higherOrder : public ppeSource
 public:
     higherOrder(const dictionary& dict, const kernel::discretisation& disc);
 
+    bool usesVelocity() const override { return true; }
     void prepare(const particles& p, const neighbourList& list) override;
     scalar value(const particles& p, std::size_t i, scalar rho, scalar dt) const override
     {

@@ -31,6 +31,7 @@ class mixed : public ppeSource
 public:
     mixed(const dictionary& dict, const kernel::discretisation& disc);
 
+    bool usesVelocity() const override { return true; }
     void prepare(const particles& p, const neighbourList& list) override;
     scalar value(const particles& p, std::size_t i, scalar rho, scalar dt) const override
     {

@@ -55,6 +55,10 @@ public:
     //  warns when it meets such water under one that does not.)
     virtual bool keepsEnclosedWaterAtRest() const { return true; }
 
+    //- Does the source see u* (a velocity divergence)? Only such a source can drive a pressure
+    //  step on the start-of-step positions, where n* holds nothing of u*.
+    virtual bool usesVelocity() const { return false; }
+
 protected:
     //- (n*_i - n0) / n0
     scalar densityError(const particles& p, std::size_t i) const { return (p.numberDensity[i] - n0_) / n0_; }

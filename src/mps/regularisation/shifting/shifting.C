@@ -1,0 +1,97 @@
+#include "regularisation/shifting/shifting.H"
+
+#include "core/parallel.H"
+#include "io/dictionary.H"
+#include "kernel/weight.H"
+#include "neighbour/neighbourList.H"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace mps::regularisations
+{
+
+namespace
+{
+const particleRegularisation::table::add<shifting> registration("shifting");
+}
+
+shifting::shifting(const dictionary& dict, scalar l0) : l0_(l0)
+{
+    coefficient_ = dict.getOrDefault<double>("coefficient", 2.0);
+    const scalar radius = dict.getOrDefault<double>("radius", 2.1);
+    const scalar maxShift = dict.getOrDefault<double>("maxShift", 0.1);
+    if (!(coefficient_ >= 0.0 && std::isfinite(coefficient_)))
+        dict.fail("coefficient", "keyword 'coefficient': expected a value >= 0");
+    if (!(radius > 1.0 && radius <= 4.0)) dict.fail("radius", "keyword 'radius': expected a value in (1, 4] l0");
+    if (!(maxShift > 0.0 && maxShift < 0.5))
+        dict.fail("maxShift", "keyword 'maxShift': expected a value in (0, 0.5) l0");
+    radius_ = radius * l0;
+    maxShift_ = maxShift * l0;
+    n0_ = kernel::computeLatticeConstants(radius_, l0).n0;
+}
+
+std::string shifting::description() const
+{
+    return "shifting, coefficient " + dictionary::text(coefficient_) + ", radius " + dictionary::text(radius_)
+           + " m, at most " + dictionary::text(maxShift_) + " m a step";
+}
+
+std::size_t shifting::apply(particles& p, const neighbourList& list, scalar dt, bool) const
+{
+    const scalar re2 = radius_ * radius_;
+    const bool flagged = p.freeSurface.size() == p.size();
+    // Particles at or next to the free surface stay where they are.
+    std::vector<std::uint8_t> nearSurface(p.size(), 0);
+    if (flagged)
+    {
+        forEachParticle(p.size(),
+                        [&](std::size_t i)
+                        {
+                            if (p.type[i] != particleType::fluid) return;
+                            if (p.freeSurface[i])
+                            {
+                                nearSurface[i] = 1;
+                                return;
+                            }
+                            for (const std::int32_t j : list.neighbours(i))
+                            {
+                                if (p.freeSurface[j] && (p.position[j] - p.position[i]).squaredNorm() < re2)
+                                {
+                                    nearSurface[i] = 1;
+                                    return;
+                                }
+                            }
+                        });
+    }
+    std::vector<vector> shift(p.size(), vector::Zero());
+    const scalar factor = nDim / n0_;
+    forEachParticle(p.size(),
+                    [&](std::size_t i)
+                    {
+                        if (p.type[i] != particleType::fluid || nearSurface[i]) return;
+                        vector R = vector::Zero();
+                        for (const std::int32_t j : list.neighbours(i))
+                        {
+                            const vector rij = p.position[j] - p.position[i];
+                            const scalar r2 = rij.squaredNorm();
+                            if (r2 >= re2 || r2 == 0.0) continue;
+                            R += kernel::weight(std::sqrt(r2), radius_) / r2 * rij;
+                        }
+                        vector dr = -coefficient_ * l0_ * p.velocity[i].norm() * dt * factor * R;
+                        const scalar length = dr.norm();
+                        if (length > maxShift_) dr *= maxShift_ / length;
+                        shift[i] = dr;
+                    });
+    std::size_t moved = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (shift[i].squaredNorm() == 0.0) continue;
+        p.position[i] += shift[i];
+        ++moved;
+    }
+    return moved;
+}
+
+} // namespace mps::regularisations

@@ -1,0 +1,178 @@
+// The corrected pressure gradient and particle shifting: the gradient is exact for a linear field
+// on disordered and truncated stencils (the plain form is not), and shifting moves a displaced
+// particle back towards its lattice site, leaves the full lattice alone and does not move the
+// free surface.
+#include "io/dictionary.H"
+#include "neighbour/neighbourList.H"
+#include "pressure/gradient/corrected/corrected.H"
+#include "pressure/gradient/plain/plain.H"
+#include "regularisation/shifting/shifting.H"
+#include "testLattice.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace mps;
+
+namespace
+{
+
+const dictionary noEntries = dictionary::parse("", "system/mpsSchemes");
+
+//- A lattice whose particles are moved by up to `amplitude` l0 in each direction at random
+particles disorderedLattice(int nx, int ny, scalar l0, scalar amplitude, unsigned seed)
+{
+    particles p = test::squareLattice(nx, ny, l0);
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<scalar> offset(-amplitude * l0, amplitude * l0);
+    for (vector& x : p.position) x += vector(offset(random), offset(random));
+    return p;
+}
+
+//- Largest error of the gradient of phi = 2 + slope.x over the particles at least `margin` l0
+//  inside the block (margin 0: all of them), and the number of them
+template <class Gradient>
+std::pair<double, int> linearFieldError(const particles& p, const kernel::discretisation& disc,
+                                        const Gradient& gradient, int nx, int ny, double margin)
+{
+    const vector slope(3.0, -1.5);
+    std::vector<scalar> phi(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) phi[i] = 2.0 + slope.dot(p.position[i]);
+    neighbourList list;
+    list.build(p.position, disc.largestRadius());
+    std::vector<vector> g;
+    gradient.apply(p, list, phi, g);
+    double largest = 0.0;
+    int counted = 0;
+    for (std::size_t k = 0; k < p.size(); ++k)
+    {
+        const int i = int(k) % nx, j = int(k) / nx;
+        if (i < margin || j < margin || i > nx - 1 - margin || j > ny - 1 - margin) continue;
+        largest = std::max(largest, (g[k] - slope).norm() / slope.norm());
+        ++counted;
+    }
+    return {largest, counted};
+}
+
+} // namespace
+
+TEST(correctedGradient, linearFieldIsExactOnDisorderedStencils)
+{
+    const double l0 = 0.01;
+    const kernel::discretisation disc(l0, 2.1, 2.1, 3.1);
+    const pressureGradients::corrected corrected(noEntries, disc);
+    const pressureGradients::plain plain(noEntries, disc);
+    for (const double amplitude : {0.1, 0.2})
+    {
+        const particles p = disorderedLattice(16, 14, l0, amplitude, 7);
+        const auto [error, counted] = linearFieldError(p, disc, corrected, 16, 14, 3);
+        EXPECT_GT(counted, 50);
+        EXPECT_LT(error, 1e-10) << "perturbation " << amplitude << " l0";
+        // The uncorrected form is not: the same stencils leave several per cent.
+        EXPECT_GT(linearFieldError(p, disc, plain, 16, 14, 3).first, 0.02) << "perturbation " << amplitude << " l0";
+    }
+}
+
+TEST(correctedGradient, linearFieldIsExactOnTruncatedStencils)
+{
+    // Every particle of the block, its edges and corners included (half and quarter stencils).
+    const double l0 = 0.01;
+    const kernel::discretisation disc(l0, 2.1, 2.1, 3.1);
+    const particles p = disorderedLattice(12, 10, l0, 0.15, 3);
+    const auto [error, counted] = linearFieldError(p, disc, pressureGradients::corrected(noEntries, disc), 12, 10, 0);
+    EXPECT_EQ(counted, 120);
+    EXPECT_LT(error, 1e-10);
+    // The plain form is off by about half the gradient at the edges.
+    EXPECT_GT(linearFieldError(p, disc, pressureGradients::plain(noEntries, disc), 12, 10, 0).first, 0.3);
+}
+
+TEST(correctedGradient, isThePlainGradientOnTheFullLattice)
+{
+    const double l0 = 0.01;
+    const kernel::discretisation disc(l0, 2.1, 2.1, 3.1);
+    const particles p = test::squareLattice(13, 13, l0);
+    std::vector<scalar> phi(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) phi[i] = std::sin(40.0 * p.position[i].x()) * p.position[i].y();
+    neighbourList list;
+    list.build(p.position, disc.largestRadius());
+    std::vector<vector> a, b;
+    pressureGradients::corrected(noEntries, disc).apply(p, list, phi, a);
+    pressureGradients::plain(noEntries, disc).apply(p, list, phi, b);
+    const std::size_t centre = 6 * 13 + 6;
+    EXPECT_NEAR((a[centre] - b[centre]).norm(), 0.0, 1e-9 * b[centre].norm());
+}
+
+TEST(correctedGradient, aLineOfParticlesFallsBackToThePlainForm)
+{
+    // A one-dimensional stencil has a singular moment matrix.
+    const double l0 = 0.01;
+    const kernel::discretisation disc(l0, 2.1, 2.1, 3.1);
+    const particles p = test::squareLattice(9, 1, l0);
+    std::vector<scalar> phi(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) phi[i] = 5.0 * p.position[i].x();
+    neighbourList list;
+    list.build(p.position, disc.largestRadius());
+    std::vector<vector> a, b;
+    pressureGradients::corrected(noEntries, disc).apply(p, list, phi, a);
+    pressureGradients::plain(noEntries, disc).apply(p, list, phi, b);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        ASSERT_TRUE(a[i].allFinite());
+        EXPECT_NEAR((a[i] - b[i]).norm(), 0.0, 1e-12);
+    }
+}
+
+TEST(shifting, movesADisplacedParticleBackAndLeavesTheLatticeAlone)
+{
+    const double l0 = 0.01;
+    particles p = test::squareLattice(13, 13, l0);
+    p.freeSurface.assign(p.size(), 0);
+    for (vector& u : p.velocity) u = vector(0.1, 0.0);
+    const std::size_t centre = 6 * 13 + 6, neighbour = 6 * 13 + 9;
+    const vector site = p.position[centre];
+    p.position[centre] += vector(0.15 * l0, -0.1 * l0);
+    const vector latticeSite = p.position[neighbour];
+    neighbourList list;
+    list.build(p.position, 2.1 * l0);
+    const regularisations::shifting model(noEntries, l0);
+    const double before = (p.position[centre] - site).norm();
+    model.apply(p, list, 1e-3, true);
+    const double after = (p.position[centre] - site).norm();
+    EXPECT_LT(after, before);
+    EXPECT_GT(after, 0.5 * before); // a small step towards the site, not a jump
+    // Three spacings away the stencil is the full lattice's: no shift.
+    EXPECT_NEAR((p.position[neighbour] - latticeSite).norm(), 0.0, 1e-15);
+}
+
+TEST(shifting, doesNotMoveTheFreeSurfaceOrTheParticlesAtRest)
+{
+    const double l0 = 0.01;
+    particles p = disorderedLattice(10, 8, l0, 0.2, 11);
+    p.freeSurface.assign(p.size(), 0);
+    for (std::size_t k = 0; k < p.size(); ++k)
+    {
+        p.velocity[k] = vector(0.2, 0.0);
+        if (k / 10 == 7) p.freeSurface[k] = 1; // the top row
+    }
+    p.velocity[0] = vector::Zero();
+    const std::vector<vector> before = p.position;
+    neighbourList list;
+    list.build(p.position, 2.1 * l0);
+    regularisations::shifting(noEntries, l0).apply(p, list, 1e-3, true);
+    int moved = 0;
+    for (std::size_t k = 0; k < p.size(); ++k)
+    {
+        const bool fixed = k / 10 >= 6 || k == 0; // the surface, the row under it, the particle at rest
+        if (fixed)
+        {
+            EXPECT_EQ(p.position[k], before[k]) << "particle " << k;
+        }
+        else if (p.position[k] != before[k])
+        {
+            ++moved;
+        }
+    }
+    EXPECT_GT(moved, 50);
+}
