@@ -4,6 +4,7 @@
 // free surface.
 #include "io/dictionary.H"
 #include "neighbour/neighbourList.H"
+#include "operators/operators.H"
 #include "pressure/gradient/corrected/corrected.H"
 #include "pressure/gradient/plain/plain.H"
 #include "regularisation/shifting/shifting.H"
@@ -175,4 +176,30 @@ TEST(shifting, doesNotMoveTheFreeSurfaceOrTheParticlesAtRest)
         }
     }
     EXPECT_GT(moved, 50);
+}
+
+TEST(correctedDivergence, linearFieldIsExactOnDisorderedAndTruncatedStencils)
+{
+    // u = A x + b with div u = trace A = 1.5, at every particle of a disordered block (edges and
+    // corners included); the MPS divergence is off at the edges by about half.
+    const double l0 = 0.01;
+    const kernel::discretisation disc(l0, 2.1, 2.1, 3.1);
+    const particles p = disorderedLattice(12, 10, l0, 0.15, 5);
+    Eigen::Matrix2d A;
+    A << 2.0, 0.7, -0.4, -0.5;
+    std::vector<vector> u(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i) u[i] = A * p.position[i] + vector(0.3, -0.1);
+    neighbourList list;
+    list.build(p.position, disc.largestRadius());
+    std::vector<scalar> corrected, standard;
+    operators::correctedDivergence(p, list, u, disc.reGradient, disc.gradient.n0, 0.1, corrected);
+    operators::divergence(p, list, u, disc.reGradient, disc.gradient.n0, standard);
+    double largest = 0.0, largestStandard = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        largest = std::max(largest, std::abs(corrected[i] - 1.5));
+        largestStandard = std::max(largestStandard, std::abs(standard[i] - 1.5));
+    }
+    EXPECT_LT(largest, 1e-10);
+    EXPECT_GT(largestStandard, 0.3);
 }

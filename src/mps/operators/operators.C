@@ -2,6 +2,8 @@
 
 #include "core/parallel.H"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 
@@ -44,6 +46,36 @@ void divergence(const particles& p, const neighbourList& list, const std::vector
                             if (w > 0.0) sum += (u[j] - u[i]).dot(rij) * w / r2;
                         }
                         result[i] = factor * sum;
+                    });
+}
+
+void correctedDivergence(const particles& p, const neighbourList& list, const std::vector<vector>& u, scalar re,
+                         scalar n0, scalar conditionLimit, std::vector<scalar>& result)
+{
+    using matrix = Eigen::Matrix<scalar, nDim, nDim>;
+    result.assign(p.size(), 0.0);
+    const scalar latticeMoment = n0 / nDim;
+    forEachParticle(p.size(),
+                    [&](std::size_t i)
+                    {
+                        if (p.type[i] == particleType::dummy) return;
+                        matrix moment = matrix::Zero(), sum = matrix::Zero();
+                        for (const std::int32_t j : list.neighbours(i))
+                        {
+                            if (p.type[j] == particleType::dummy) continue;
+                            const vector rij = p.position[j] - p.position[i];
+                            const scalar r2 = rij.squaredNorm();
+                            const scalar w = weight(std::sqrt(r2), re);
+                            if (w <= 0.0) continue;
+                            moment.noalias() += (w / r2) * rij * rij.transpose();
+                            sum.noalias() += (w / r2) * (u[j] - u[i]) * rij.transpose();
+                        }
+                        Eigen::SelfAdjointEigenSolver<matrix> eigen;
+                        eigen.computeDirect(moment, Eigen::EigenvaluesOnly);
+                        // grad u = sum M^-1 (M symmetric): div u = trace(sum M^-1)
+                        result[i] = eigen.eigenvalues()(0) >= conditionLimit * latticeMoment
+                                        ? (sum * moment.inverse()).trace()
+                                        : sum.trace() / latticeMoment;
                     });
 }
 

@@ -31,6 +31,13 @@ void numberDensity(const particles& p, const neighbourList& list, scalar re, std
 void divergence(const particles& p, const neighbourList& list, const std::vector<vector>& u, scalar re, scalar n0,
                 std::vector<scalar>& result);
 
+//- The corrected divergence, exact for any linear u on a stencil whose moment matrix
+//  M_i = sum_j w_ij r_ij r_ij^T / |r_ij|^2 is invertible (the divergence of the corrected
+//  gradient, Khayyer & Gotoh 2011): <div u>_i = trace(M_i^-1 sum_j w_ij (u_j - u_i) r_ij^T / |r_ij|^2);
+//  the uncorrected form where the smaller eigenvalue of M_i is under conditionLimit n0/D
+void correctedDivergence(const particles& p, const neighbourList& list, const std::vector<vector>& u, scalar re,
+                         scalar n0, scalar conditionLimit, std::vector<scalar>& result);
+
 //- Divergence as the rate of change of the number density (Khayyer & Gotoh 2009,
 //  doi:10.1016/j.coastaleng.2008.10.004): <div u>_i = -(1/n0) Dn_i/Dt
 //  = (1/n0) sum_{j != i, r_ij < re} re (u_j - u_i).r_ij / |r_ij|^3, exact for w = re/r - 1,

@@ -16,11 +16,18 @@ mixed::mixed(const dictionary& dict, const kernel::discretisation& disc)
 {
     if (!(weight_ >= 0.0 && weight_ <= 1.0))
         dict.fail("mixedWeight", "keyword 'mixedWeight': expected a value in [0, 1]");
+    const std::string divergence = dict.getOrDefault<std::string>("divergence", "standard");
+    if (divergence != "standard" && divergence != "corrected")
+        dict.fail("divergence", "keyword 'divergence': expected standard or corrected, not '" + divergence + "'");
+    correctedDivergence_ = divergence == "corrected";
 }
 
 void mixed::prepare(const particles& p, const neighbourList& list)
 {
-    operators::divergence(p, list, p.velocity, gradientRadius_, gradientN0_, divergence_);
+    if (correctedDivergence_)
+        operators::correctedDivergence(p, list, p.velocity, gradientRadius_, gradientN0_, 0.1, divergence_);
+    else
+        operators::divergence(p, list, p.velocity, gradientRadius_, gradientN0_, divergence_);
 }
 
 } // namespace mps::ppeSources

@@ -16,6 +16,7 @@ Description
         pressurePoisson:
           source: mixed
           mixedWeight: 0.01    # g, in [0, 1]
+          divergence: standard # standard | corrected (exact for linear u on truncated stencils)
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -41,6 +42,8 @@ public:
 private:
     //- g [-]
     scalar weight_;
+    //- The corrected divergence (exact for linear u on any stencil) in place of the MPS one
+    bool correctedDivergence_;
     scalar gradientRadius_;
     scalar gradientN0_;
     //- <div u*> of every particle [1/s]
