@@ -5,7 +5,7 @@
 # no wave maker, no damping zone), one option changed at a time, as benchmarks/waveDampingVariants.sh
 # does for the flume, but at a fifth of the cost (about 2 minutes a variant on one core). Prints, per
 # variant, the amplitude of the cos(k x) mode in each period (24 gauges, a least-squares fit at the
-# wave period), the kinetic energy at the end and the change of K + P since the start, also split
+# wave period) and the loss a period (the geometric mean over the six), the kinetic energy at the end and the change of K + P since the start, also split
 # into the changes of the free-surface particles and of those below (the energy function object's
 # byClass): the tank has no wave maker, so any rise of the energy comes from the numerics
 # (doc/waves.md).
@@ -19,6 +19,8 @@ variant()  # NAME AMPLITUDE SED_ON_mpsSchemes SED_ON_controlDict
 {
     local dir="$work/$1"
     rm -rf "$dir"; mkdir -p "$work"; cp -r "$project/tutorials/waveFlume" "$dir"
+    # The standard scheme unless the variant keeps the tutorial's own (doc/waves.md)
+    [ "$1" = waveFlumeTutorial ] || cp "$project/benchmarks/modules/standardScheme/system/mpsSchemes" "$dir/system/"
     rm -rf "$dir/constant/waveProperties" "$dir"/[0-9]* "$dir/postProcessing" "$dir"/log.*
     /usr/bin/python3 - "$dir/system/particleDict" "$2" <<'PY'
 import sys, math
@@ -56,15 +58,19 @@ for n in range(int(t[-1] / T + 1e-9)):
     A = np.c_[np.cos(w * t[m]), np.sin(w * t[m]), np.ones(m.sum())]
     amplitudes.append(math.hypot(*np.linalg.lstsq(A, mode[m], rcond=None)[0][:2]))
 e = np.loadtxt(case + '/postProcessing/energy/0/energy.dat', comments='#')
-print('| %s | %s | %.3f | %+.3f | %+.3f | %+.3f |'
-      % (name, ' | '.join('%.4f' % a for a in amplitudes), e[-1, 1], e[-1, 4], e[-1, 5], e[-1, 6]))
+# Loss a period: the geometric mean of the ratios of successive periods' amplitudes
+loss = 1 - (amplitudes[-1] / amplitudes[0]) ** (1 / (len(amplitudes) - 1)) if len(amplitudes) > 1 else float('nan')
+print('| %s | %s | %.1f %% | %.3f | %+.3f | %+.3f | %+.3f |'
+      % (name, ' | '.join('%.4f' % a for a in amplitudes), 100 * loss, e[-1, 1], e[-1, 4], e[-1, 5], e[-1, 6]))
 PY
 }
 
-echo "| variant | mode amplitude [m], period 1 | 2 | 3 | 4 | 5 | 6 | kinetic energy at 6 s [J/m] | K + P change [J/m] | at the surface | below it |"
+echo "| variant | mode amplitude [m], period 1 | 2 | 3 | 4 | 5 | 6 | loss a period | kinetic energy at 6 s [J/m] | K + P change [J/m] | at the surface | below it |"
 want() { [ ${#names[@]} -eq 0 ] || [[ " ${names[*]} " == *" $1 "* ]]; }
 names=("$@")
-want tutorial && variant tutorial 0.02 "" ""
+# standard: the standard scheme (tutorials/waveFlume before the wave scheme); waveFlumeTutorial: the tutorial as it is
+want standard && variant standard 0.02 "" ""
+want waveFlumeTutorial && variant waveFlumeTutorial 0.02 "" ""
 want stillWater && variant stillWater 0 "" ""
 want maxDeltaT5e-4 && variant maxDeltaT5e-4 0.02 "" 's/^maxDeltaT:.*/maxDeltaT: 5e-4/'
 want maxDeltaT2.5e-4 && variant maxDeltaT2.5e-4 0.02 "" 's/^maxDeltaT:.*/maxDeltaT: 2.5e-4/'
@@ -87,4 +93,37 @@ want stillWater-relaxation0.05 && variant stillWater-relaxation0.05 0 's/relaxat
 want stillWater-negativePressureKept && variant stillWater-negativePressureKept 0 's/clipNegativePressure: true/clipNegativePressure: false/' ""
 want stillWater-maxDeltaT2.5e-4 && variant stillWater-maxDeltaT2.5e-4 0 "" 's/^maxDeltaT:.*/maxDeltaT: 2.5e-4/'
 want stillWater-laplacian2.1 && variant stillWater-laplacian2.1 0 's/laplacian: 3.1/laplacian: 2.1/' ""
+# The pressure step on the start-of-step positions (pressurePoisson.configuration: startOfStep,
+# which needs a source that sees u*: the mixed one), with the gradient forms and regularisations
+mixed='s/source: numberDensity/source: mixed/; s/relaxation: 0.2 .*/mixedWeight: 0.01/'
+sos="s/^  source: numberDensity.*/  configuration: startOfStep\\n  source: mixed/; s/relaxation: 0.2 .*/mixedWeight: 0.01/"
+shift='s/type: collision .*/type: shifting/; s/distance: 0.5 .*/coefficient: 2/; /restitution: 0.2/d'
+corrected='s/type: minimumPressure/type: corrected/'
+want mixed && variant mixed 0.02 "$mixed" ""
+want startOfStep && variant startOfStep 0.02 "$sos" ""
+want startOfStep-pairSum && variant startOfStep-pairSum 0.02 "$sos; s/type: minimumPressure/type: pairSum/" ""
+want startOfStep-plain-shifting && variant startOfStep-plain-shifting 0.02 "$sos; $shift; s/type: minimumPressure/type: plain/" ""
+want startOfStep-pairSum-shifting && variant startOfStep-pairSum-shifting 0.02 "$sos; $shift; s/type: minimumPressure/type: pairSum/" ""
+want plain-shifting && variant plain-shifting 0.02 "$shift; s/type: minimumPressure/type: plain/" ""
+want stillWater-plain-shifting && variant stillWater-plain-shifting 0 "$shift; s/type: minimumPressure/type: plain/" ""
+# The corrected gradient (gradient.type: corrected), kept apart by collisions at 0.85 l0
+want corrected-collision0.85 && variant corrected-collision0.85 0.02 "$corrected; s/distance: 0.5 /distance: 0.85 /" ""
+want startOfStep-corrected-collision0.85 && variant startOfStep-corrected-collision0.85 0.02 "$sos; $corrected; s/distance: 0.5 /distance: 0.85 /" ""
+want stillWater-startOfStep-corrected-collision0.85 && variant stillWater-startOfStep-corrected-collision0.85 0 "$sos; $corrected; s/distance: 0.5 /distance: 0.85 /" ""
+want startOfStep-corrected-shifting && variant startOfStep-corrected-shifting 0.02 "$sos; $corrected; $shift" ""
+want startOfStep-corrected-collision0.85-maxDeltaT2.5e-4 && variant startOfStep-corrected-collision0.85-maxDeltaT2.5e-4 0.02 "$sos; $corrected; s/distance: 0.5 /distance: 0.85 /" 's/^maxDeltaT:.*/maxDeltaT: 2.5e-4/'
+want startOfStep-corrected-collision0.85-restitution1 && variant startOfStep-corrected-collision0.85-restitution1 0.02 "$sos; $corrected; s/distance: 0.5 /distance: 0.85 /; s/restitution: 0.2/restitution: 1.0/" ""
+want startOfStep-corrected-collision0.7 && variant startOfStep-corrected-collision0.7 0.02 "$sos; $corrected; s/distance: 0.5 /distance: 0.7 /" ""
+new="$sos; $corrected; s/distance: 0.5 /distance: 0.85 /"
+want stillWater-startOfStep-corrected-collision0.85-beta0.90 && variant stillWater-startOfStep-corrected-collision0.85-beta0.90 0 "$new; s/beta: 0.97/beta: 0.90/" ""
+want startOfStep-corrected-collision0.85-beta0.90 && variant startOfStep-corrected-collision0.85-beta0.90 0.02 "$new; s/beta: 0.97/beta: 0.90/" ""
+want stillWater-startOfStep-corrected-collision0.85-mixedWeight0.05 && variant stillWater-startOfStep-corrected-collision0.85-mixedWeight0.05 0 "$new; s/mixedWeight: 0.01/mixedWeight: 0.05/" ""
+want startOfStep-corrected-collision0.85-mixedWeight0.05 && variant startOfStep-corrected-collision0.85-mixedWeight0.05 0.02 "$new; s/mixedWeight: 0.01/mixedWeight: 0.05/" ""
+want stillWater-startOfStep-corrected-collision0.85-negativePressureKept && variant stillWater-startOfStep-corrected-collision0.85-negativePressureKept 0 "$new; s/clipNegativePressure: true/clipNegativePressure: false/" ""
+want startOfStep-corrected-collision0.85-maxDeltaT5e-4 && variant startOfStep-corrected-collision0.85-maxDeltaT5e-4 0.02 "$new" 's/^maxDeltaT:.*/maxDeltaT: 5e-4/'
+want stillWater-startOfStep-corrected-collision0.85-mixedWeight0.003 && variant stillWater-startOfStep-corrected-collision0.85-mixedWeight0.003 0 "$new; s/mixedWeight: 0.01/mixedWeight: 0.003/" ""
+want startOfStep-corrected-collision0.85-negativePressureKept && variant startOfStep-corrected-collision0.85-negativePressureKept 0.02 "$new; s/clipNegativePressure: true/clipNegativePressure: false/" ""
+# ... with the corrected divergence in the mixed source (exact for a linear u on truncated stencils)
+want startOfStep-corrected-collision0.85-correctedDivergence && variant startOfStep-corrected-collision0.85-correctedDivergence 0.02 "$new; s/mixedWeight: 0.01/mixedWeight: 0.01\\n  divergence: corrected/" ""
+want stillWater-startOfStep-corrected-collision0.85-correctedDivergence && variant stillWater-startOfStep-corrected-collision0.85-correctedDivergence 0 "$new; s/mixedWeight: 0.01/mixedWeight: 0.01\\n  divergence: corrected/" ""
 exit 0

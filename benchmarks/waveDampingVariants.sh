@@ -15,6 +15,8 @@ variant()  # NAME SED_ON_mpsSchemes SED_ON_controlDict SED_ON_particleDict
 {
     local dir="$work/$1"
     rm -rf "$dir"; mkdir -p "$work"; cp -r "$project/tutorials/waveFlume" "$dir"
+    # The standard scheme unless the variant keeps the tutorial's own (doc/waves.md)
+    [ "$1" = waveFlumeTutorial ] || cp "$project/benchmarks/modules/standardScheme/system/mpsSchemes" "$dir/system/"
     sed -i 's/max: \[5.5, 0.2\]/max: [3.2, 0.2]/; s/\[5.5, 0\], \[5.5, 0.4\]/[3.2, 0], [3.2, 0.4]/;
             s/max: \[5.6, 1.0\]/max: [3.3, 1.0]/' "$dir/system/particleDict"
     sed -i 's/start: 4.0 /start: 1.7 /; s/end: 5.5 /end: 3.2 /; s/rampTime: 2.0/rampTime: 1.0/' \
@@ -41,7 +43,9 @@ PY
 echo "| variant | H at 0.3 m | 0.6 m | 0.9 m | 1.2 m | 1.5 m | mean | mean \|n* - n0\|/n0 |"
 want() { [ ${#names[@]} -eq 0 ] || [[ " ${names[*]} " == *" $1 "* ]]; }
 names=("$@")
-want tutorial && variant tutorial "" "" ""
+# standard: the standard scheme (tutorials/waveFlume before the wave scheme); waveFlumeTutorial: the tutorial as it is
+want standard && variant standard "" "" ""
+want waveFlumeTutorial && variant waveFlumeTutorial "" "" ""
 want beta0.93 && variant beta0.93 's/beta: 0.97/beta: 0.93/' "" ""
 want noCollision && variant noCollision 's/type: collision/type: none/' "" ""
 want maxDeltaT5e-4 && variant maxDeltaT5e-4 "" 's/^maxDeltaT:.*/maxDeltaT: 5e-4/' ""
@@ -58,4 +62,8 @@ want mixed0.05 && variant mixed0.05 's/source: numberDensity /source: mixed\n  m
 want higherOrder && variant higherOrder 's/source: numberDensity /source: higherOrder /; /^  relaxation:/d' "" ""
 # The consistent gradient, kept apart at short range by the collision model only (doc/waves.md)
 want plainGradientCollision0.85 && variant plainGradientCollision0.85 's/type: minimumPressure/type: plain/; s/distance: 0.5 /distance: 0.85 /' "" ""
+# The pressure step on the start-of-step positions with the mixed source, the corrected gradient
+# and collisions at 0.85 l0 (doc/waves.md, issue 17)
+want startOfStep-corrected-collision0.85 && variant startOfStep-corrected-collision0.85 's/^  source: numberDensity.*/  configuration: startOfStep\n  source: mixed/; /^  relaxation:/d; s/type: minimumPressure/type: corrected/; s/distance: 0.5 /distance: 0.85 /' "" ""
+want corrected-collision0.85 && variant corrected-collision0.85 's/type: minimumPressure/type: corrected/; s/distance: 0.5 /distance: 0.85 /' "" ""
 exit 0
