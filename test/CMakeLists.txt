@@ -71,6 +71,12 @@ regression_test(threads ${scripts}/threads.sh ${tutorials}/squareDroplet ${runs}
 # The same with the dam break's MueLu preconditioner kept across steps.
 regression_test(threadsDamBreak ${scripts}/threads.sh ${tutorials}/damBreak ${runs}/threadsDamBreak
   $<TARGET_FILE:compareStates> 0.05)
+# The wave scheme (start-of-step pressure step, corrected gradient; tutorials/waveFlume, paddle and
+# damping zone) restarts and runs on any number of threads to the same bits.
+regression_test(restartWaveScheme ${scripts}/restart.sh ${tutorials}/waveFlume ${runs}/restartWaveScheme
+  $<TARGET_FILE:compareStates> 0.05 0.1 mpsSolution.maxSteps 0)
+regression_test(threadsWaveScheme ${scripts}/threads.sh ${tutorials}/waveFlume ${runs}/threadsWaveScheme
+  $<TARGET_FILE:compareStates> 0.05)
 
 # Free-surface criteria and surface tension (doc/surfaceTension.md); each drop also runs without
 # surface tension as a control.
@@ -83,11 +89,12 @@ tutorial_test(squareDropletNoTension squareDroplet keepsSquare OVERRIDES mpsSche
   COMMAND droplet keepsSquare ${runs}/squareDropletNoTension 1.75e-3 0.25)
 
 # Waves (doc/waves.md): the breakwater's overtopping to t = 5 s (both variants, with the figures),
-# water leaving an open domain; and, label `validation` (about half an hour on two
-# cores, not in the default ./Alltest), the flume against linear theory 2 and 2.5 wavelengths out.
+# water leaving an open domain; and, label `validation` (about ten minutes on one core, not in the
+# default ./Alltest), the flume against linear theory 2 and 2.5 wavelengths out: heights within 5 %
+# (the wave scheme keeps them within 3 %), periods within 2 % (2.5 L: 3.3 %, fails).
 tutorial_test(waveFlume waveFlume waveHeight2L
-  COMMAND waveHeight ${runs}/waveFlume 2.42 5.0 8.0 0.04 1.0 0.10 0.02)
-regression_test(waveFlume.waveHeight2.5L waveHeight ${runs}/waveFlume 3.03 5.0 8.0 0.04 1.0 0.10 0.02)
+  COMMAND waveHeight ${runs}/waveFlume 2.42 5.0 8.0 0.04 1.0 0.05 0.02)
+regression_test(waveFlume.waveHeight2.5L waveHeight ${runs}/waveFlume 3.03 5.0 8.0 0.04 1.0 0.05 0.02)
 set_tests_properties(regression.waveFlume.waveHeight2.5L PROPERTIES FIXTURES_REQUIRED waveFlume)
 set_tests_properties(regression.waveFlume.run regression.waveFlume.waveHeight2L regression.waveFlume.waveHeight2.5L
   PROPERTIES LABELS "regression;validation")
