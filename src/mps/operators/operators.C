@@ -2,8 +2,6 @@
 
 #include "core/parallel.H"
 
-#include <Eigen/Dense>
-
 #include <algorithm>
 #include <cmath>
 
@@ -52,14 +50,12 @@ void divergence(const particles& p, const neighbourList& list, const std::vector
 void correctedDivergence(const particles& p, const neighbourList& list, const std::vector<vector>& u, scalar re,
                          scalar n0, scalar conditionLimit, std::vector<scalar>& result)
 {
-    using matrix = Eigen::Matrix<scalar, nDim, nDim>;
     result.assign(p.size(), 0.0);
-    const scalar latticeMoment = n0 / nDim;
     forEachParticle(p.size(),
                     [&](std::size_t i)
                     {
                         if (p.type[i] == particleType::dummy) return;
-                        matrix moment = matrix::Zero(), sum = matrix::Zero();
+                        tensor moment = tensor::Zero(), sum = tensor::Zero();
                         for (const std::int32_t j : list.neighbours(i))
                         {
                             if (p.type[j] == particleType::dummy) continue;
@@ -70,12 +66,8 @@ void correctedDivergence(const particles& p, const neighbourList& list, const st
                             moment.noalias() += (w / r2) * rij * rij.transpose();
                             sum.noalias() += (w / r2) * (u[j] - u[i]) * rij.transpose();
                         }
-                        Eigen::SelfAdjointEigenSolver<matrix> eigen;
-                        eigen.computeDirect(moment, Eigen::EigenvaluesOnly);
-                        // grad u = sum M^-1 (M symmetric): div u = trace(sum M^-1)
-                        result[i] = eigen.eigenvalues()(0) >= conditionLimit * latticeMoment
-                                        ? (sum * moment.inverse()).trace()
-                                        : sum.trace() / latticeMoment;
+                        // grad u = sum M^-1, and M is symmetric: div u = trace(M^-1 sum^T)
+                        result[i] = corrected(moment, tensor(sum.transpose()), n0, conditionLimit).trace();
                     });
 }
 

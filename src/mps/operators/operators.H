@@ -21,6 +21,8 @@ Description
 #include "kernel/discretisation.H"
 #include "neighbour/neighbourList.H"
 
+#include <Eigen/Dense>
+
 namespace mps::operators
 {
 
@@ -30,6 +32,22 @@ void numberDensity(const particles& p, const neighbourList& list, scalar re, std
 //- Divergence of a vector field, <div u>_i = (D/n0) sum_j (u_j - u_i).r_ij w_ij / |r_ij|^2
 void divergence(const particles& p, const neighbourList& list, const std::vector<vector>& u, scalar re, scalar n0,
                 std::vector<scalar>& result);
+
+//- D x D matrices (the moment matrix of a stencil, a velocity gradient)
+using tensor = Eigen::Matrix<scalar, nDim, nDim>;
+
+//- A stencil's sum corrected by its moment matrix M_i = sum_j w_ij r_ij r_ij^T / |r_ij|^2
+//  (Khayyer & Gotoh 2011): M_i^-1 sum, or (D/n0) sum (the uncorrected MPS form, the same on the
+//  full lattice) where the smaller eigenvalue of M_i is under conditionLimit n0/D (a stencil
+//  close to a line, a lone particle). Sum: a vector or a D x D matrix.
+template <class Sum> Sum corrected(const tensor& moment, const Sum& sum, scalar n0, scalar conditionLimit)
+{
+    Eigen::SelfAdjointEigenSolver<tensor> eigen;
+    eigen.computeDirect(moment, Eigen::EigenvaluesOnly);
+    const scalar latticeMoment = n0 / nDim;
+    if (eigen.eigenvalues()(0) >= conditionLimit * latticeMoment) return moment.ldlt().solve(sum);
+    return sum / latticeMoment;
+}
 
 //- The corrected divergence, exact for any linear u on a stencil whose moment matrix
 //  M_i = sum_j w_ij r_ij r_ij^T / |r_ij|^2 is invertible (the divergence of the corrected

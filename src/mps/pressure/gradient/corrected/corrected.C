@@ -2,7 +2,7 @@
 
 #include "io/dictionary.H"
 
-#include <Eigen/Dense>
+#include "operators/operators.H"
 
 namespace mps::pressureGradients
 {
@@ -22,16 +22,13 @@ corrected::corrected(const dictionary& dict, const kernel::discretisation& disc)
 void corrected::apply(const particles& p, const neighbourList& list, const std::vector<scalar>& phi,
                       std::vector<vector>& result) const
 {
-    using matrix = Eigen::Matrix<scalar, nDim, nDim>;
     result.assign(p.size(), vector::Zero());
     const scalar re = radius_;
-    const scalar latticeMoment = n0_ / nDim;
-    const scalar smallest = conditionLimit_ * latticeMoment;
     forEachParticle(p.size(),
                     [&](std::size_t i)
                     {
                         if (p.type[i] == particleType::dummy) return;
-                        matrix moment = matrix::Zero();
+                        operators::tensor moment = operators::tensor::Zero();
                         vector sum = vector::Zero();
                         for (const std::int32_t j : list.neighbours(i))
                         {
@@ -43,12 +40,7 @@ void corrected::apply(const particles& p, const neighbourList& list, const std::
                             moment.noalias() += (w / r2) * rij * rij.transpose();
                             sum += (phi[j] - phi[i]) * w / r2 * rij;
                         }
-                        Eigen::SelfAdjointEigenSolver<matrix> eigen;
-                        eigen.computeDirect(moment, Eigen::EigenvaluesOnly);
-                        if (eigen.eigenvalues()(0) >= smallest)
-                            result[i] = moment.ldlt().solve(sum);
-                        else
-                            result[i] = sum / latticeMoment;
+                        result[i] = operators::corrected(moment, sum, n0_, conditionLimit_);
                     });
 }
 
