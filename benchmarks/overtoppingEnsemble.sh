@@ -16,21 +16,25 @@ spacing=${4:-0.01}
 tolerances=(1e-8 0.8e-8 1.25e-8 0.64e-8 1.5625e-8)
 [ "$members" -le ${#tolerances[@]} ] || { echo "overtoppingEnsemble: at most ${#tolerances[@]} members" >&2; exit 1; }
 
-member()  # INDEX VARIANT
+prepare()  # INDEX: a fresh copy of the tutorial with the member's tolerance, end time and spacing
 {
     local dir="$work/member$1"
-    mkdir -p "$dir"
-    if [ ! -d "$dir/case" ]; then
-        cp -r "$project/tutorials/verticalBreakwater" "$dir/case"
-        sed -i "s/^    tolerance: .*/    tolerance: ${tolerances[$1]}/" "$dir/case/system/mpsSolution"
-        sed -i "s/^endTime: .*/endTime:        $endTime/" "$dir/case/system/controlDict"
-        sed -i "s/^particleSpacing: [0-9.e-]*/particleSpacing: $spacing/" "$dir/case/system/particleDict"
-    fi
+    rm -rf "$dir"; mkdir -p "$dir"
+    cp -r "$project/tutorials/verticalBreakwater" "$dir/case"
+    sed -i "s/^    tolerance: .*/    tolerance: ${tolerances[$1]}/" "$dir/case/system/mpsSolution"
+    sed -i "s/^endTime: .*/endTime:        $endTime/" "$dir/case/system/controlDict"
+    sed -i "s/^particleSpacing: [0-9.e-]*/particleSpacing: $spacing/" "$dir/case/system/particleDict"
+}
+
+member()  # INDEX VARIANT: one variant of a prepared member
+{
+    local dir="$work/member$1"
     (cd "$dir/case" && ./Allrun "$2" > "$dir/log.$2" 2>&1) || echo "overtoppingEnsemble: member $1 $2 failed ($dir/log.$2)"
 }
 
 mkdir -p "$work"
 for ((k = 0; k < members; ++k)); do
+    prepare "$k"
     member "$k" standard &
     member "$k" surfaceTension
     wait

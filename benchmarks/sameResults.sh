@@ -36,6 +36,11 @@ runs()
         sed -i "$expr" "$out/$name.case/system/mpsSchemes"
         one "$name" "$out/$name.case" "$@"
     }
+    # The flume (paddle, damping zone) on the standard scheme, which its tutorial ran until the wave
+    # scheme; the file is this checkout's, so that an older version runs the same case.
+    rm -rf "$out/standardFlume.case"; cp -r "$p/tutorials/waveFlume" "$out/standardFlume.case"
+    cp "$project/benchmarks/modules/standardScheme/system/mpsSchemes" "$out/standardFlume.case/system/"
+    one standardFlume "$out/standardFlume.case" endTime 1.5
     one damBreak "$p/tutorials/damBreak"
     one hydrostatic "$p/tutorials/hydrostatic"
     one squareDroplet "$p/tutorials/squareDroplet"

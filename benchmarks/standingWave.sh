@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # The numerical damping of a standing wave: a closed tank one wavelength long (1.2 m, still water
 # 0.2 m, l0 = 0.01 m, kh = 1.047, T = 0.992 s by linear theory) starts at rest with its surface at
-# 0.2 + a cos(k x), a = 0.02 m, and runs 6 s. Copies of tutorials/waveFlume (its schemes and solver,
-# no wave maker, no damping zone), one option changed at a time, as benchmarks/waveDampingVariants.sh
+# 0.2 + a cos(k x), a = 0.02 m, and runs 6 s. Copies of tutorials/waveFlume (its solver, no wave maker,
+# no damping zone) on the standard scheme (benchmarks/modules/standardScheme; variant waveFlumeTutorial:
+# the tutorial's own schemes), one option changed at a time, as benchmarks/waveDampingVariants.sh
 # does for the flume, but at a fifth of the cost (about 2 minutes a variant on one core). Prints, per
 # variant, the amplitude of the cos(k x) mode in each period (24 gauges, a least-squares fit at the
-# wave period) and the loss a period (the geometric mean over the six), the kinetic energy at the end and the change of K + P since the start, also split
+# wave period) and the loss a period (the geometric mean of the five ratios of successive periods,
+# (a6/a1)^(1/5)), the kinetic energy at the end and the change of K + P since the start, also split
 # into the changes of the free-surface particles and of those below (the energy function object's
 # byClass): the tank has no wave maker, so any rise of the energy comes from the numerics
 # (doc/waves.md).
@@ -66,7 +68,10 @@ PY
 }
 
 echo "| variant | mode amplitude [m], period 1 | 2 | 3 | 4 | 5 | 6 | loss a period | kinetic energy at 6 s [J/m] | K + P change [J/m] | at the surface | below it |"
-want() { [ ${#names[@]} -eq 0 ] || [[ " ${names[*]} " == *" $1 "* ]]; }
+# want NAME: is the variant asked for (all when none is named)? Each name it is asked about is a
+# variant of the script; a name asked for that is none of them is an error at the end.
+variants=()
+want() { variants+=("$1"); [ ${#names[@]} -eq 0 ] || [[ " ${names[*]} " == *" $1 "* ]]; }
 names=("$@")
 # standard: the standard scheme (tutorials/waveFlume before the wave scheme); waveFlumeTutorial: the tutorial as it is
 want standard && variant standard 0.02 "" ""
@@ -126,4 +131,7 @@ want startOfStep-corrected-collision0.85-negativePressureKept && variant startOf
 # ... with the corrected divergence in the mixed source (exact for a linear u on truncated stencils)
 want startOfStep-corrected-collision0.85-correctedDivergence && variant startOfStep-corrected-collision0.85-correctedDivergence 0.02 "$new; s/mixedWeight: 0.01/mixedWeight: 0.01\\n  divergence: corrected/" ""
 want stillWater-startOfStep-corrected-collision0.85-correctedDivergence && variant stillWater-startOfStep-corrected-collision0.85-correctedDivergence 0 "$new; s/mixedWeight: 0.01/mixedWeight: 0.01\\n  divergence: corrected/" ""
+for n in "${names[@]}"; do
+    [[ " ${variants[*]} " == *" $n "* ]] || { echo "$(basename "$0"): no variant '$n' (the names are in the script)" >&2; exit 1; }
+done
 exit 0

@@ -41,7 +41,10 @@ PY
 }
 
 echo "| variant | H at 0.3 m | 0.6 m | 0.9 m | 1.2 m | 1.5 m | mean | mean \|n* - n0\|/n0 |"
-want() { [ ${#names[@]} -eq 0 ] || [[ " ${names[*]} " == *" $1 "* ]]; }
+# want NAME: is the variant asked for (all when none is named)? Each name it is asked about is a
+# variant of the script; a name asked for that is none of them is an error at the end.
+variants=()
+want() { variants+=("$1"); [ ${#names[@]} -eq 0 ] || [[ " ${names[*]} " == *" $1 "* ]]; }
 names=("$@")
 # standard: the standard scheme (tutorials/waveFlume before the wave scheme); waveFlumeTutorial: the tutorial as it is
 want standard && variant standard "" "" ""
@@ -66,4 +69,7 @@ want plainGradientCollision0.85 && variant plainGradientCollision0.85 's/type: m
 # and collisions at 0.85 l0 (doc/waves.md, issue 17)
 want startOfStep-corrected-collision0.85 && variant startOfStep-corrected-collision0.85 's/^  source: numberDensity.*/  configuration: startOfStep\n  source: mixed/; /^  relaxation:/d; s/type: minimumPressure/type: corrected/; s/distance: 0.5 /distance: 0.85 /' "" ""
 want corrected-collision0.85 && variant corrected-collision0.85 's/type: minimumPressure/type: corrected/; s/distance: 0.5 /distance: 0.85 /' "" ""
+for n in "${names[@]}"; do
+    [[ " ${variants[*]} " == *" $n "* ]] || { echo "$(basename "$0"): no variant '$n' (the names are in the script)" >&2; exit 1; }
+done
 exit 0

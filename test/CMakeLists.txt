@@ -72,7 +72,7 @@ regression_test(threads ${scripts}/threads.sh ${tutorials}/squareDroplet ${runs}
 regression_test(threadsDamBreak ${scripts}/threads.sh ${tutorials}/damBreak ${runs}/threadsDamBreak
   $<TARGET_FILE:compareStates> 0.05)
 # The wave scheme (start-of-step pressure step, corrected gradient; tutorials/waveFlume, paddle and
-# damping zone) restarts and runs on any number of threads to the same bits.
+# damping zone) restarts to round-off and runs on any number of threads to the same bits.
 regression_test(restartWaveScheme ${scripts}/restart.sh ${tutorials}/waveFlume ${runs}/restartWaveScheme
   $<TARGET_FILE:compareStates> 0.05 0.1 mpsSolution.maxSteps 0)
 regression_test(threadsWaveScheme ${scripts}/threads.sh ${tutorials}/waveFlume ${runs}/threadsWaveScheme

@@ -48,7 +48,7 @@ expectError system/mpsSchemes 's/^regularisation:/collision:/' \
     "system/mpsSchemes:[0-9]+:[0-9]+: keyword 'collision': the collision model is a particle regularisation now"
 # The pressure step on the start-of-step positions needs a source that sees the velocity.
 expectError system/mpsSchemes 's/^pressurePoisson:/pressurePoisson:\n  configuration: startOfStep/' \
-    "system/mpsSchemes:[0-9]+:[0-9]+: configuration startOfStep needs a source that sees the velocity"
+    "system/mpsSchemes:[0-9]+:[0-9]+: keyword 'configuration': startOfStep needs a source that sees the velocity"
 expectError system/mpsSchemes 's/^pressurePoisson:/pressurePoisson:\n  configuration: predicted_/' \
     "system/mpsSchemes:[0-9]+:[0-9]+: keyword 'configuration': expected predicted or startOfStep"
 expectError 0/particles.vtp delete "0/particles.vtp"

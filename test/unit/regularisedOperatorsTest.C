@@ -7,13 +7,16 @@
 #include "operators/operators.H"
 #include "pressure/gradient/corrected/corrected.H"
 #include "pressure/gradient/plain/plain.H"
+#include "regularisation/collision/collision.H"
 #include "regularisation/shifting/shifting.H"
 #include "testLattice.H"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
 
 using namespace mps;
 
@@ -130,6 +133,7 @@ TEST(shifting, movesADisplacedParticleBackAndLeavesTheLatticeAlone)
     const double l0 = 0.01;
     particles p = test::squareLattice(13, 13, l0);
     p.freeSurface.assign(p.size(), 0);
+    p.freeSurface[0] = 1; // a surface far from the particles looked at
     for (vector& u : p.velocity) u = vector(0.1, 0.0);
     const std::size_t centre = 6 * 13 + 6, neighbour = 6 * 13 + 9;
     const vector site = p.position[centre];
@@ -202,4 +206,37 @@ TEST(correctedDivergence, linearFieldIsExactOnDisorderedAndTruncatedStencils)
     }
     EXPECT_LT(largest, 1e-10);
     EXPECT_GT(largestStandard, 0.3);
+}
+
+TEST(collision, reportsTheKineticEnergyItTakesOut)
+{
+    // A head-on pair closer than the collision distance, at +v and -v: after it each goes back at
+    // e v, so (1 - e^2) v^2 of the pair's v^2 (per unit mass of a particle) is taken out.
+    const double l0 = 0.01, v = 0.7, e = 0.2;
+    particles p;
+    p.append(vector(0.0, 0.0), particleType::fluid, 0, 0);
+    p.append(vector(0.4 * l0, 0.0), particleType::fluid, 1, 0);
+    p.velocity[0] = vector(v, 0.0);
+    p.velocity[1] = vector(-v, 0.0);
+    neighbourList list;
+    list.build(p.position, l0);
+    const auto result = regularisations::collision(0.5 * l0, e).apply(p, list, 1e-3, true);
+    EXPECT_EQ(result.particles, 2u);
+    EXPECT_NEAR(p.velocity[0].x(), -e * v, 1e-14);
+    EXPECT_NEAR(result.kineticEnergyChange, -(1.0 - e * e) * v * v, 1e-14);
+}
+
+TEST(shifting, movesNothingBeforeTheFirstPressureStep)
+{
+    // No particle is flagged free surface before the first pressure step; a shift then would pull
+    // the surface particles out of the water.
+    const double l0 = 0.01;
+    particles p = disorderedLattice(10, 8, l0, 0.2, 13);
+    p.freeSurface.assign(p.size(), 0);
+    for (vector& u : p.velocity) u = vector(0.2, 0.0);
+    const std::vector<vector> before = p.position;
+    neighbourList list;
+    list.build(p.position, 2.1 * l0);
+    EXPECT_EQ(regularisations::shifting(noEntries, l0).apply(p, list, 1e-3, true).particles, 0u);
+    EXPECT_EQ(p.position, before);
 }

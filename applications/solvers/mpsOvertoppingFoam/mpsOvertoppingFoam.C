@@ -167,6 +167,8 @@ int mpsSolver::run()
             break;
         }
         if (index_ == startIndex_ + 1) statistics_.firstStepDone();
+        // Counted once the step is kept, not for the attempts repeated with a shorter deltaT.
+        statistics_.regularisationEnergy += stepRegularisationEnergy_;
 
         for (auto& f : functionObjects_) f->execute(particles_, time_, deltaT_);
         rereadControlDict();

@@ -3,6 +3,7 @@
 #include "core/parallel.H"
 
 #include <algorithm>
+#include <cmath>
 
 using namespace mps;
 
@@ -55,6 +56,9 @@ void mpsSolver::predictor()
     if (regularisation_)
     {
         phaseTimers::scope timer(timers_, phaseTimers::explicitTerms);
-        regularisation_->apply(particles_, nearList(), deltaT_, projection_->onPredictedPositions());
+        stepRegularisationEnergy_ =
+            regularisation_->apply(particles_, nearList(), deltaT_, projection_->onPredictedPositions())
+                .kineticEnergyChange
+            * props_.rho * std::pow(disc_.l0, nDim);
     }
 }

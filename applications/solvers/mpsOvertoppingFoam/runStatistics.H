@@ -26,6 +26,9 @@ public:
     long neighbourRebuilds = 0;
     //- Fluid particles removed on leaving the domain
     long removedParticles = 0;
+    //- Kinetic energy the particle regularisation put into the fluid over the run (negative: took
+    //  out) [J, per metre of width in 2D]
+    double regularisationEnergy = 0.0;
 
     //- After the first step of the run: the code of every phase is paged in by then
     void firstStepDone() { firstStepFileBytes_ = mps::fileBackedResidentBytes(); }

@@ -67,7 +67,7 @@ void correctedDivergence(const particles& p, const neighbourList& list, const st
                             sum.noalias() += (w / r2) * (u[j] - u[i]) * rij.transpose();
                         }
                         // grad u = sum M^-1, and M is symmetric: div u = trace(M^-1 sum^T)
-                        result[i] = corrected(moment, tensor(sum.transpose()), n0, conditionLimit).trace();
+                        result[i] = momentCorrected(moment, tensor(sum.transpose()), n0, conditionLimit).trace();
                     });
 }
 

@@ -7,6 +7,10 @@ Description
         n_i       = sum_{j != i} w(|r_ij|)
         <div u>_i = (D/n0) sum_{j != i} (u_j - u_i).r_ij w_ij / |r_ij|^2
 
+    and the moment-matrix correction of Khayyer & Gotoh (2011), which makes
+    a stencil's sum exact for linear fields (momentCorrected), with the
+    corrected divergence built on it.
+
     The operators a case chooses are model families of their own: the
     Laplacian (operators/laplacian) and the pressure gradient
     (pressure/gradient).
@@ -40,7 +44,7 @@ using tensor = Eigen::Matrix<scalar, nDim, nDim>;
 //  (Khayyer & Gotoh 2011): M_i^-1 sum, or (D/n0) sum (the uncorrected MPS form, the same on the
 //  full lattice) where the smaller eigenvalue of M_i is under conditionLimit n0/D (a stencil
 //  close to a line, a lone particle). Sum: a vector or a D x D matrix.
-template <class Sum> Sum corrected(const tensor& moment, const Sum& sum, scalar n0, scalar conditionLimit)
+template <class Sum> Sum momentCorrected(const tensor& moment, const Sum& sum, scalar n0, scalar conditionLimit)
 {
     Eigen::SelfAdjointEigenSolver<tensor> eigen;
     eigen.computeDirect(moment, Eigen::EigenvaluesOnly);

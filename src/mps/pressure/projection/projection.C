@@ -32,8 +32,9 @@ projection::projection(const dictionary& schemes, const kernel::discretisation& 
                   "keyword 'configuration': expected predicted or startOfStep, not '" + configuration + "'");
     onPredictedPositions_ = configuration == "predicted";
     if (!onPredictedPositions_ && !source_->usesVelocity())
-        dict.fail("configuration", "configuration startOfStep needs a source that sees the velocity (source: mixed "
-                                   "or higherOrder); the number density at the start of the step holds nothing of u*");
+        dict.fail("configuration",
+                  "keyword 'configuration': startOfStep needs a source that sees the velocity (source: mixed "
+                  "or higherOrder); the number density at the start of the step holds nothing of u*");
     compressibility_ = dict.getOrDefault<double>("compressibility", 0.45e-9);
     clipNegativePressure_ = dict.getOrDefault<bool>("clipNegativePressure", true);
     if (!(compressibility_ >= 0.0 && std::isfinite(compressibility_)))

@@ -5,8 +5,6 @@
 #include "core/parallel.H"
 #include "io/dictionary.H"
 
-#include <numeric>
-
 namespace mps::regularisations
 {
 
@@ -36,7 +34,8 @@ std::string collision::description() const
     return "collision, distance " + dictionary::text(distance_) + " m, restitution " + dictionary::text(restitution_);
 }
 
-std::size_t collision::apply(particles& p, const neighbourList& list, scalar dt, bool predicted) const
+particleRegularisation::correction collision::apply(particles& p, const neighbourList& list, scalar dt,
+                                                    bool predicted) const
 {
     const std::vector<vector> before(p.velocity);
     std::vector<std::uint8_t> collided(p.size(), 0);
@@ -81,7 +80,14 @@ std::size_t collision::apply(particles& p, const neighbourList& list, scalar dt,
                         p.velocity[i] += changes[i];
                         if (predicted) p.position[i] += dt * changes[i];
                     });
-    return std::accumulate(collided.begin(), collided.end(), std::size_t(0));
+    correction result;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (!collided[i]) continue;
+        ++result.particles;
+        result.kineticEnergyChange += 0.5 * (p.velocity[i].squaredNorm() - before[i].squaredNorm());
+    }
+    return result;
 }
 
 } // namespace mps::regularisations

@@ -35,7 +35,7 @@ public:
     collision(const dictionary& dict, scalar l0);
     collision(scalar distance, scalar restitution) : distance_(distance), restitution_(restitution) {}
 
-    std::size_t apply(particles& p, const neighbourList& list, scalar dt, bool predicted) const override;
+    correction apply(particles& p, const neighbourList& list, scalar dt, bool predicted) const override;
 
     //- The collision distance [m]
     scalar reach() const override { return distance_; }

@@ -6,7 +6,8 @@ Description
     What keeps the particles from clustering or crossing, the family of
     `regularisation.type` in system/mpsSchemes: a correction of the
     velocities and positions of the fluid particles after the explicit
-    predictor (u*, r*), before the pressure step. `none` corrects nothing.
+    predictor (u*, and r* unless the pressure step is on the start-of-step
+    positions r^n), before the pressure step. `none` corrects nothing.
 
     Usage (system/mpsSchemes)
         regularisation:
@@ -41,11 +42,21 @@ public:
 
     virtual ~particleRegularisation() = default;
 
+    //- What one apply() did
+    struct correction
+    {
+        //- Fluid particles corrected
+        std::size_t particles = 0;
+        //- Change of their kinetic energy per unit mass of one particle, sum_i (|u_i'|^2 - |u_i|^2) / 2
+        //  [m^2/s^2]: negative where the model takes energy out (the solver's energy ledger)
+        scalar kineticEnergyChange = 0.0;
+    };
+
     //- Correct the velocities and positions of the fluid particles over dt; the list reaches
     //  reach(). predicted: the positions are r* = r + dt u*, and move with a change of u*; else
     //  they are the start-of-step ones, which a change of u* does not move (the pressure step
-    //  moves them with the whole velocity). Returns the number of particles corrected.
-    virtual std::size_t apply(particles& p, const neighbourList& list, scalar dt, bool predicted) const = 0;
+    //  moves them with the whole velocity).
+    virtual correction apply(particles& p, const neighbourList& list, scalar dt, bool predicted) const = 0;
 
     //- Distance the list handed to apply() must reach [m]
     virtual scalar reach() const = 0;

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 
 namespace mps::regularisations
 {
@@ -38,33 +37,32 @@ std::string shifting::description() const
            + " m, at most " + dictionary::text(maxShift_) + " m a step";
 }
 
-std::size_t shifting::apply(particles& p, const neighbourList& list, scalar dt, bool) const
+particleRegularisation::correction shifting::apply(particles& p, const neighbourList& list, scalar dt, bool) const
 {
     const scalar re2 = radius_ * radius_;
-    const bool flagged = p.freeSurface.size() == p.size();
+    // The surface of the last pressure step. Before the first one nothing is flagged, and a
+    // shift then would pull the surface particles out of the water: no shift in that step.
+    if (std::none_of(p.freeSurface.begin(), p.freeSurface.end(), [](std::uint8_t f) { return f != 0; })) return {};
     // Particles at or next to the free surface stay where they are.
     std::vector<std::uint8_t> nearSurface(p.size(), 0);
-    if (flagged)
-    {
-        forEachParticle(p.size(),
-                        [&](std::size_t i)
+    forEachParticle(p.size(),
+                    [&](std::size_t i)
+                    {
+                        if (p.type[i] != particleType::fluid) return;
+                        if (p.freeSurface[i])
                         {
-                            if (p.type[i] != particleType::fluid) return;
-                            if (p.freeSurface[i])
+                            nearSurface[i] = 1;
+                            return;
+                        }
+                        for (const std::int32_t j : list.neighbours(i))
+                        {
+                            if (p.freeSurface[j] && (p.position[j] - p.position[i]).squaredNorm() < re2)
                             {
                                 nearSurface[i] = 1;
                                 return;
                             }
-                            for (const std::int32_t j : list.neighbours(i))
-                            {
-                                if (p.freeSurface[j] && (p.position[j] - p.position[i]).squaredNorm() < re2)
-                                {
-                                    nearSurface[i] = 1;
-                                    return;
-                                }
-                            }
-                        });
-    }
+                        }
+                    });
     std::vector<vector> shift(p.size(), vector::Zero());
     const scalar factor = nDim / n0_;
     forEachParticle(p.size(),
@@ -84,14 +82,15 @@ std::size_t shifting::apply(particles& p, const neighbourList& list, scalar dt, 
                         if (length > maxShift_) dr *= maxShift_ / length;
                         shift[i] = dr;
                     });
-    std::size_t moved = 0;
+    // Positions only: the kinetic energy is left as it was.
+    correction result;
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         if (shift[i].squaredNorm() == 0.0) continue;
         p.position[i] += shift[i];
-        ++moved;
+        ++result.particles;
     }
-    return moved;
+    return result;
 }
 
 } // namespace mps::regularisations

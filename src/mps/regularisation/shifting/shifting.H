@@ -18,7 +18,8 @@ Description
     At the free surface R points into the water because the stencil is
     truncated, not because the particles are disordered: particles flagged
     free surface in the last pressure step, and their neighbours within the
-    radius, are not shifted (a simplification of the free-surface correction
+    radius, are not shifted (nothing is shifted before the first pressure
+    step, when no particle is flagged yet) (a simplification of the free-surface correction
     of Lind et al. and of Khayyer, Gotoh & Shimizu 2017).
 
     The pass reads the positions as they were before it, so the result
@@ -43,7 +44,7 @@ class shifting : public particleRegularisation
 public:
     shifting(const dictionary& dict, scalar l0);
 
-    std::size_t apply(particles& p, const neighbourList& list, scalar dt, bool predicted) const override;
+    correction apply(particles& p, const neighbourList& list, scalar dt, bool predicted) const override;
 
     scalar reach() const override { return radius_; }
 

@@ -40,7 +40,7 @@ void corrected::apply(const particles& p, const neighbourList& list, const std::
                             moment.noalias() += (w / r2) * rij * rij.transpose();
                             sum += (phi[j] - phi[i]) * w / r2 * rij;
                         }
-                        result[i] = operators::corrected(moment, sum, n0_, conditionLimit_);
+                        result[i] = operators::momentCorrected(moment, sum, n0_, conditionLimit_);
                     });
 }
 

@@ -8,7 +8,10 @@ namespace mps::ppeSources
 namespace
 {
 const ppeSource::table::add<mixed> registration("mixed");
-}
+//- The corrected divergence falls back to the MPS one where the stencil's moment matrix has an
+//  eigenvalue under this fraction of the lattice value (the corrected gradient's default)
+constexpr scalar conditionLimit = 0.1;
+} // namespace
 
 mixed::mixed(const dictionary& dict, const kernel::discretisation& disc)
     : ppeSource(disc), weight_(dict.getOrDefault<double>("mixedWeight", 0.01)), gradientRadius_(disc.reGradient),
@@ -25,7 +28,7 @@ mixed::mixed(const dictionary& dict, const kernel::discretisation& disc)
 void mixed::prepare(const particles& p, const neighbourList& list)
 {
     if (correctedDivergence_)
-        operators::correctedDivergence(p, list, p.velocity, gradientRadius_, gradientN0_, 0.1, divergence_);
+        operators::correctedDivergence(p, list, p.velocity, gradientRadius_, gradientN0_, conditionLimit, divergence_);
     else
         operators::divergence(p, list, p.velocity, gradientRadius_, gradientN0_, divergence_);
 }
