@@ -9,10 +9,13 @@ using namespace mps;
 
 void mpsSolver::predictor()
 {
+    // r* = r + dt u*, unless the pressure step is taken on the start-of-step positions.
+    const bool predicted = projection_->onPredictedPositions();
     if (waveMaker_)
     {
         phaseTimers::scope timer(timers_, phaseTimers::waveMaker);
-        // The paddle goes where its motion has it at the end of the step, so n* sees it there.
+        // The paddle goes where its motion has it at the end of the step (where n* sees it; on the
+        // start-of-step positions it is dt U ahead of the water, about 0.01 l0).
         waveMaker_->move(particles_, time_);
     }
     {
@@ -25,8 +28,8 @@ void mpsSolver::predictor()
             laplacian_->apply(particles_, list_, particles_.velocity, lapU);
         }
         const scalar dt = deltaT_;
-        // r* = r + dt u*, unless the pressure step is taken on the start-of-step positions.
-        const bool predict = projection_->onPredictedPositions() && !absorption_;
+        // With absorption r* moves after it, in its own pass.
+        const bool predict = predicted && !absorption_;
         const std::vector<vector>* tension = surfaceTension_ ? &surfaceTension_->acceleration(particles_) : nullptr;
         forEachParticle(particles_.size(),
                         [&](std::size_t i)
@@ -45,7 +48,7 @@ void mpsSolver::predictor()
         phaseTimers::scope timer(timers_, phaseTimers::absorption);
         absorption_->apply(particles_, deltaT_);
         const scalar dt = deltaT_;
-        if (projection_->onPredictedPositions())
+        if (predicted)
             forEachParticle(particles_.size(),
                             [&](std::size_t i)
                             {
@@ -57,8 +60,7 @@ void mpsSolver::predictor()
     {
         phaseTimers::scope timer(timers_, phaseTimers::explicitTerms);
         stepRegularisationEnergy_ =
-            regularisation_->apply(particles_, nearList(), deltaT_, projection_->onPredictedPositions())
-                .kineticEnergyChange
-            * props_.rho * std::pow(disc_.l0, nDim);
+            regularisation_->apply(particles_, nearList(), deltaT_, predicted).kineticEnergyChange * props_.rho
+            * std::pow(disc_.l0, nDim);
     }
 }
