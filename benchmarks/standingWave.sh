@@ -131,6 +131,25 @@ want startOfStep-corrected-collision0.85-negativePressureKept && variant startOf
 # ... with the corrected divergence in the mixed source (exact for a linear u on truncated stencils)
 want startOfStep-corrected-collision0.85-correctedDivergence && variant startOfStep-corrected-collision0.85-correctedDivergence 0.02 "$new; s/mixedWeight: 0.01/mixedWeight: 0.01\\n  divergence: corrected/" ""
 want stillWater-startOfStep-corrected-collision0.85-correctedDivergence && variant stillWater-startOfStep-corrected-collision0.85-correctedDivergence 0 "$new; s/mixedWeight: 0.01/mixedWeight: 0.01\\n  divergence: corrected/" ""
+# Shifting in place of the collisions: a constant diffusion D = A l0^2 a step (as in delta+-SPH),
+# and at the surface along it only (the free-surface correction of Lind et al. 2012 and
+# Khayyer et al. 2017's optimised shifting)
+ops() { echo "$sos; $corrected; s/type: collision .*/type: shifting\\n  diffusion: constant\\n  surface: ${2:-tangential}/; s/distance: 0.5 .*/coefficient: $1/; /restitution: 0.2/d"; }
+neg='s/clipNegativePressure: true/clipNegativePressure: false/'
+for A in 0.02 0.05 0.1 0.2 0.4; do
+    for surface in tangential inward; do
+        name=startOfStep-corrected-ops$A; [ $surface = tangential ] || name=$name-$surface
+        want $name && variant $name 0.02 "$(ops $A $surface)" ""
+        want stillWater-$name && variant stillWater-$name 0 "$(ops $A $surface)" ""
+        want $name-negativePressureKept && variant $name-negativePressureKept 0.02 "$(ops $A $surface); $neg" ""
+        want stillWater-$name-negativePressureKept && variant stillWater-$name-negativePressureKept 0 "$(ops $A $surface); $neg" ""
+        want stillWater-$name-beta0.90 && variant stillWater-$name-beta0.90 0 "$(ops $A $surface); s/beta: 0.97/beta: 0.90/" ""
+        want stillWater-$name-mixedWeight0.003 && variant stillWater-$name-mixedWeight0.003 0 "$(ops $A $surface); s/mixedWeight: 0.01/mixedWeight: 0.003/" ""
+        for dt in 5e-4 2.5e-4; do
+            want $name-maxDeltaT$dt && variant $name-maxDeltaT$dt 0.02 "$(ops $A $surface)" "s/^maxDeltaT:.*/maxDeltaT: $dt/"
+        done
+    done
+done
 for n in "${names[@]}"; do
     [[ " ${variants[*]} " == *" $n "* ]] || { echo "$(basename "$0"): no variant '$n' (the names are in the script)" >&2; exit 1; }
 done

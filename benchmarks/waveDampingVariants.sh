@@ -69,6 +69,10 @@ want plainGradientCollision0.85 && variant plainGradientCollision0.85 's/type: m
 # and collisions at 0.85 l0 (doc/waves.md, issue 17)
 want startOfStep-corrected-collision0.85 && variant startOfStep-corrected-collision0.85 's/^  source: numberDensity.*/  configuration: startOfStep\n  source: mixed/; /^  relaxation:/d; s/type: minimumPressure/type: corrected/; s/distance: 0.5 /distance: 0.85 /' "" ""
 want corrected-collision0.85 && variant corrected-collision0.85 's/type: minimumPressure/type: corrected/; s/distance: 0.5 /distance: 0.85 /' "" ""
+# Shifting in place of the collisions (benchmarks/standingWave.sh, the ops variants)
+for A in 0.05 0.1 0.2; do
+    want startOfStep-corrected-ops$A-inward && variant startOfStep-corrected-ops$A-inward "s/^  source: numberDensity.*/  configuration: startOfStep\\n  source: mixed/; /^  relaxation:/d; s/type: minimumPressure/type: corrected/; s/type: collision .*/type: shifting\\n  diffusion: constant\\n  surface: inward/; s/distance: 0.5 .*/coefficient: $A/; /restitution: 0.2/d" "" ""
+done
 for n in "${names[@]}"; do
     [[ " ${variants[*]} " == *" $n "* ]] || { echo "$(basename "$0"): no variant '$n' (the names are in the script)" >&2; exit 1; }
 done

@@ -15,7 +15,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
+#include <string>
 #include <utility>
 
 using namespace mps;
@@ -239,4 +241,103 @@ TEST(shifting, movesNothingBeforeTheFirstPressureStep)
     list.build(p.position, 2.1 * l0);
     EXPECT_EQ(regularisations::shifting(noEntries, l0).apply(p, list, 1e-3, true).particles, 0u);
     EXPECT_EQ(p.position, before);
+}
+
+TEST(shifting, constantDiffusionMovesADisplacedParticleAtRestBack)
+{
+    // D = A l0^2 a step: still water is kept ordered too (Lind's D = A l0 |u| dt leaves it alone).
+    const double l0 = 0.01;
+    particles p = test::squareLattice(13, 13, l0);
+    p.freeSurface.assign(p.size(), 0);
+    p.freeSurface[0] = 1;
+    const std::size_t centre = 6 * 13 + 6;
+    const vector site = p.position[centre];
+    p.position[centre] += vector(0.15 * l0, -0.1 * l0);
+    const double before = (p.position[centre] - site).norm();
+    neighbourList list;
+    list.build(p.position, 2.1 * l0);
+    const dictionary velocityScaled = dictionary::parse("coefficient: 0.1\n", "system/mpsSchemes");
+    particles q = p;
+    EXPECT_EQ(regularisations::shifting(velocityScaled, l0).apply(q, list, 1e-3, true).particles, 0u);
+    const dictionary constant = dictionary::parse("diffusion: constant\ncoefficient: 0.1\n", "system/mpsSchemes");
+    regularisations::shifting(constant, l0).apply(p, list, 1e-3, true);
+    const double after = (p.position[centre] - site).norm();
+    EXPECT_LT(after, 0.95 * before);
+    EXPECT_GT(after, 0.3 * before);
+}
+
+namespace
+{
+
+//- The top row of a lattice flagged free surface, its middle particle moved along it by 0.2 l0;
+//  returns the positions after one shift of the given surface treatment
+std::vector<vector> shiftedSurfaceRow(const std::string& surface, std::size_t& moved, vector& site)
+{
+    const double l0 = 0.01;
+    const int nx = 15, ny = 8;
+    particles p = test::squareLattice(nx, ny, l0);
+    p.freeSurface.assign(p.size(), 0);
+    for (std::size_t k = 0; k < p.size(); ++k)
+        if (int(k) / nx == ny - 1) p.freeSurface[k] = 1;
+    moved = (ny - 1) * nx + nx / 2;
+    site = p.position[moved];
+    p.position[moved].x() += 0.2 * l0;
+    neighbourList list;
+    list.build(p.position, 2.1 * l0);
+    const dictionary dict =
+        dictionary::parse("diffusion: constant\ncoefficient: 0.2\nsurface: " + surface + "\n", "system/mpsSchemes");
+    regularisations::shifting(dict, l0).apply(p, list, 1e-3, true);
+    return p.position;
+}
+
+} // namespace
+
+TEST(shifting, atTheSurfaceMovesAlongItAndNeverOut)
+{
+    const double l0 = 0.01;
+    const double top = 7 * l0;
+    for (const std::string surface : {"tangential", "inward"})
+    {
+        std::size_t moved = 0;
+        vector site;
+        const std::vector<vector> x = shiftedSurfaceRow(surface, moved, site);
+        // Back towards its site along the surface ...
+        EXPECT_LT(std::abs(x[moved].x() - site.x()), 0.19 * l0) << surface;
+        // ... and no surface particle lifted out of the water. Unshifted, the truncated stencil
+        // of the top row would push each of them up by 0.098 l0; what is left is the tangent of
+        // a normal tilted by the displaced particle (at most 0.0045 l0 here).
+        for (std::size_t k = 7 * 15; k < 8 * 15; ++k) EXPECT_LT(x[k].y() - top, 0.01 * l0) << surface << " " << k;
+    }
+}
+
+TEST(shifting, theSurfaceOptionIsChecked)
+{
+    const dictionary dict = dictionary::parse("surface: outward\n", "system/mpsSchemes");
+    EXPECT_THROW(regularisations::shifting(dict, 0.01), std::exception);
+}
+
+TEST(shifting, inwardKeepsTheShiftIntoTheWater)
+{
+    // A surface particle with another one 0.3 l0 above it: 'inward' moves it down, into the water,
+    // 'tangential' only along the surface (and lets the pair clump).
+    const double l0 = 0.01;
+    const int nx = 15, ny = 8;
+    std::map<std::string, double> drop;
+    for (const std::string surface : {"tangential", "inward"})
+    {
+        particles p = test::squareLattice(nx, ny, l0);
+        const std::size_t below = (ny - 1) * nx + nx / 2;
+        p.append(p.position[below] + vector(0.0, 0.3 * l0), particleType::fluid, 1000, 0);
+        p.freeSurface.assign(p.size(), 0);
+        for (std::size_t k = (ny - 1) * nx; k < p.size(); ++k) p.freeSurface[k] = 1;
+        const double y = p.position[below].y();
+        neighbourList list;
+        list.build(p.position, 2.1 * l0);
+        const dictionary dict =
+            dictionary::parse("diffusion: constant\ncoefficient: 0.2\nsurface: " + surface + "\n", "system/mpsSchemes");
+        regularisations::shifting(dict, l0).apply(p, list, 1e-3, true);
+        drop[surface] = y - p.position[below].y();
+    }
+    EXPECT_GT(drop["inward"], 0.05 * l0);
+    EXPECT_LT(std::abs(drop["tangential"]), 0.01 * l0);
 }

@@ -168,7 +168,8 @@ int mpsSolver::run()
         }
         if (index_ == startIndex_ + 1) statistics_.firstStepDone();
         // Counted once the step is kept, not for the attempts repeated with a shorter deltaT.
-        statistics_.regularisationEnergy += stepRegularisationEnergy_;
+        statistics_.regularisationEnergy.kinetic += stepRegularisationEnergy_.kinetic;
+        statistics_.regularisationEnergy.potential += stepRegularisationEnergy_.potential;
 
         for (auto& f : functionObjects_) f->execute(particles_, time_, deltaT_);
         rereadControlDict();

@@ -148,8 +148,8 @@ private:
     mps::scalar maxAcceleration_ = 0.0;
     //- Velocities at the start of the step (fluid), from which the corrector measures it
     std::vector<mps::vector> stepStartVelocity_;
-    //- Kinetic energy the regularisation put into the fluid in this step [J/m in 2D]
-    mps::scalar stepRegularisationEnergy_ = 0.0;
+    //- Kinetic and potential energy the regularisation put into the fluid in this step [J/m in 2D]
+    runStatistics::energyChange stepRegularisationEnergy_;
     //- Id of the particle with that acceleration
     std::int64_t fastestAccelerated_ = -1;
     mps::neighbourList list_;

@@ -59,8 +59,9 @@ void mpsSolver::predictor()
     if (regularisation_)
     {
         phaseTimers::scope timer(timers_, phaseTimers::explicitTerms);
-        stepRegularisationEnergy_ =
-            regularisation_->apply(particles_, nearList(), deltaT_, predicted).kineticEnergyChange * props_.rho
-            * std::pow(disc_.l0, nDim);
+        const auto change = regularisation_->apply(particles_, nearList(), deltaT_, predicted);
+        const scalar particleMass = props_.rho * std::pow(disc_.l0, nDim);
+        stepRegularisationEnergy_ = {change.kineticEnergyChange * particleMass,
+                                     -props_.g.dot(change.displacement) * particleMass};
     }
 }

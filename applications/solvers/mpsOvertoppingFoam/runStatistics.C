@@ -12,8 +12,8 @@ void runStatistics::report(std::ostream& os, long steps, std::size_t particles, 
        << "Steps repeated with a shorter deltaT (acceleration limit): " << rejectedSteps << "\n"
        << "Fluid particles: " << fluidParticles << " at the end, " << removedParticles
        << " removed on leaving the domain\n"
-       << "Kinetic energy put in by the particle regularisation over the run: " << regularisationEnergy
-       << " J/m (negative: taken out)\n";
+       << "Kinetic energy put in by the particle regularisation over the run: " << regularisationEnergy.kinetic
+       << " J/m (negative: taken out); potential energy: " << regularisationEnergy.potential << " J/m\n";
     // Per particle: the peak above start-up, and the same without the code first run in the first
     // step (the solvers' libraries), which does not grow with the particles: the data.
     const std::size_t peak = mps::peakResidentBytes();

@@ -26,9 +26,15 @@ public:
     long neighbourRebuilds = 0;
     //- Fluid particles removed on leaving the domain
     long removedParticles = 0;
-    //- Kinetic energy the particle regularisation put into the fluid over the run (negative: took
-    //  out) [J, per metre of width in 2D]
-    double regularisationEnergy = 0.0;
+    //- Energy put into the fluid (negative: taken out) [J, per metre of width in 2D]
+    struct energyChange
+    {
+        double kinetic = 0.0;
+        //- by moving particles up or down
+        double potential = 0.0;
+    };
+    //- ... by the particle regularisation over the run
+    energyChange regularisationEnergy;
 
     //- After the first step of the run: the code of every phase is paged in by then
     void firstStepDone() { firstStepFileBytes_ = mps::fileBackedResidentBytes(); }

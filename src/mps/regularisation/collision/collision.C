@@ -86,6 +86,7 @@ particleRegularisation::correction collision::apply(particles& p, const neighbou
         if (!collided[i]) continue;
         ++result.particles;
         result.kineticEnergyChange += 0.5 * (p.velocity[i].squaredNorm() - before[i].squaredNorm());
+        if (predicted) result.displacement += dt * changes[i];
     }
     return result;
 }

@@ -50,6 +50,9 @@ public:
         //- Change of their kinetic energy per unit mass of one particle, sum_i (|u_i'|^2 - |u_i|^2) / 2
         //  [m^2/s^2]: negative where the model takes energy out (the solver's energy ledger)
         scalar kineticEnergyChange = 0.0;
+        //- Sum of the position changes of the particles, sum_i (r_i' - r_i) [m]: the change of
+        //  their potential energy is -g . displacement per unit mass (the energy ledger)
+        vector displacement = vector::Zero();
     };
 
     //- Correct the velocities and positions of the fluid particles over dt; the list reaches

@@ -26,6 +26,11 @@ shifting::shifting(const dictionary& dict, scalar l0) : l0_(l0)
     if (!(radius > 1.0 && radius <= 4.0)) dict.fail("radius", "keyword 'radius': expected a value in (1, 4] l0");
     if (!(maxShift > 0.0 && maxShift < 0.5))
         dict.fail("maxShift", "keyword 'maxShift': expected a value in (0, 0.5) l0");
+    constantDiffusion_ = dict.getChoice("diffusion", {"velocity", "constant"}, "velocity") == "constant";
+    const std::string surface = dict.getChoice("surface", {"fixed", "tangential", "inward"}, "fixed");
+    surface_ = surface == "fixed"        ? surfaceTreatment::fixed
+               : surface == "tangential" ? surfaceTreatment::tangential
+                                         : surfaceTreatment::inward;
     radius_ = radius * l0;
     maxShift_ = maxShift * l0;
     n0_ = kernel::computeLatticeConstants(radius_, l0).n0;
@@ -33,8 +38,12 @@ shifting::shifting(const dictionary& dict, scalar l0) : l0_(l0)
 
 std::string shifting::description() const
 {
-    return "shifting, coefficient " + dictionary::text(coefficient_) + ", radius " + dictionary::text(radius_)
-           + " m, at most " + dictionary::text(maxShift_) + " m a step";
+    const char* surface = surface_ == surfaceTreatment::fixed        ? "fixed"
+                          : surface_ == surfaceTreatment::tangential ? "tangential"
+                                                                     : "inward";
+    return "shifting, coefficient " + dictionary::text(coefficient_)
+           + (constantDiffusion_ ? " (D = A l0^2)" : " (D = A l0 |u| dt)") + ", surface " + surface + ", radius "
+           + dictionary::text(radius_) + " m, at most " + dictionary::text(maxShift_) + " m a step";
 }
 
 particleRegularisation::correction shifting::apply(particles& p, const neighbourList& list, scalar dt, bool) const
@@ -63,12 +72,13 @@ particleRegularisation::correction shifting::apply(particles& p, const neighbour
                             }
                         }
                     });
-    std::vector<vector> shift(p.size(), vector::Zero());
+    // The concentration gradient (D/n0) sum_j r_ij w_ij / r_ij^2 of every fluid particle
     const scalar factor = nDim / n0_;
+    std::vector<vector> gradC(p.size(), vector::Zero());
     forEachParticle(p.size(),
                     [&](std::size_t i)
                     {
-                        if (p.type[i] != particleType::fluid || nearSurface[i]) return;
+                        if (p.type[i] != particleType::fluid) return;
                         vector R = vector::Zero();
                         for (const std::int32_t j : list.neighbours(i))
                         {
@@ -77,7 +87,35 @@ particleRegularisation::correction shifting::apply(particles& p, const neighbour
                             if (r2 >= re2 || r2 == 0.0) continue;
                             R += kernel::weight(std::sqrt(r2), radius_) / r2 * rij;
                         }
-                        vector dr = -coefficient_ * l0_ * p.velocity[i].norm() * dt * factor * R;
+                        gradC[i] = factor * R;
+                    });
+    std::vector<vector> shift(p.size(), vector::Zero());
+    forEachParticle(p.size(),
+                    [&](std::size_t i)
+                    {
+                        if (p.type[i] != particleType::fluid) return;
+                        vector g = gradC[i];
+                        if (nearSurface[i])
+                        {
+                            if (surface_ == surfaceTreatment::fixed) return;
+                            // The surface normal: the mean concentration gradient of the surface
+                            // particles in range (it points into the water); only the part of
+                            // the shift along the surface is kept.
+                            vector m = p.freeSurface[i] ? gradC[i] : vector::Zero();
+                            for (const std::int32_t j : list.neighbours(i))
+                                if (p.freeSurface[j] && p.type[j] == particleType::fluid
+                                    && (p.position[j] - p.position[i]).squaredNorm() < re2)
+                                    m += gradC[j];
+                            const scalar length = m.norm();
+                            if (length == 0.0) return;
+                            const vector n = m / length;
+                            // n points into the water: the shift -D g keeps its inward part
+                            const scalar gn = g.dot(n);
+                            if (gn > 0.0 || surface_ == surfaceTreatment::tangential) g -= gn * n;
+                        }
+                        const scalar D = constantDiffusion_ ? coefficient_ * l0_ * l0_
+                                                            : coefficient_ * l0_ * p.velocity[i].norm() * dt;
+                        vector dr = -D * g;
                         const scalar length = dr.norm();
                         if (length > maxShift_) dr *= maxShift_ / length;
                         shift[i] = dr;
@@ -88,6 +126,7 @@ particleRegularisation::correction shifting::apply(particles& p, const neighbour
     {
         if (shift[i].squaredNorm() == 0.0) continue;
         p.position[i] += shift[i];
+        result.displacement += shift[i];
         ++result.particles;
     }
     return result;

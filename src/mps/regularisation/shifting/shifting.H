@@ -7,28 +7,45 @@ Description
     & Rogers 2012, doi:10.1016/j.jcp.2011.10.027) in MPS form: each fluid
     particle moves down the gradient of the particle concentration,
 
-        dr_i = -A l0 |u_i| dt R_i,    R_i = (D/n0) sum_j r_ij w_ij / |r_ij|^2
+        dr_i = -D grad C_i,    grad C_i = (d/n0) sum_j r_ij w_ij / |r_ij|^2
 
-    over all neighbours within `radius` (R is zero on the full lattice and
-    points towards the denser side of a disordered stencil), so that the
-    particles spread evenly. The shift is proportional to the distance
-    travelled in the step (Lind's scaling), so it does not grow as deltaT
-    shrinks; it is capped at `maxShift` l0 a step. Velocities are not changed.
+    over all neighbours within `radius` (grad C is zero on the full lattice
+    and points towards the denser side of a disordered stencil), so that the
+    particles spread evenly. The diffusion D is
 
-    At the free surface R points into the water because the stencil is
-    truncated, not because the particles are disordered: particles flagged
-    free surface in the last pressure step, and their neighbours within the
-    radius, are not shifted (nothing is shifted before the first pressure
-    step, when no particle is flagged yet) (a simplification of the free-surface correction
-    of Lind et al. and of Khayyer, Gotoh & Shimizu 2017).
+    - `diffusion: velocity`: A l0 |u_i| dt, proportional to the distance
+      travelled in the step (Lind's scaling): it does not grow as deltaT
+      shrinks, and leaves particles at rest where they are;
+    - `diffusion: constant`: A l0^2 a step, as delta+-SPH's (Sun et al.
+      2017) at a fixed Courant number: still water is kept ordered too, and
+      the shift per second grows as deltaT shrinks.
 
-    The pass reads the positions as they were before it, so the result
+    The shift is capped at `maxShift` l0 a step. Velocities are not changed.
+
+    At the free surface grad C points into the water because the stencil is
+    truncated, not because the particles are disordered. For the particles
+    flagged free surface in the last pressure step, and their neighbours
+    within the radius (nothing is shifted before the first pressure step,
+    when no particle is flagged yet), `surface` is
+
+    - `fixed`: no shift;
+    - `tangential`: the part of the shift along the surface normal is taken
+      out, n the mean grad C of the surface particles in range (Lind et al.;
+      Khayyer, Gotoh & Shimizu 2017). Two surface particles one above the
+      other are then kept apart by nothing: in the standing wave they
+      clumped and the run blew up (doc/waves.md);
+    - `inward`: only an outward part is taken out; a shift into the water is
+      kept, so such a pair is pulled apart.
+
+    The passes read the positions as they were before them, so the result
     depends neither on the loop order nor on the number of threads.
 
     Usage (system/mpsSchemes)
         regularisation:
           type: shifting
           coefficient: 2      # A [-]
+          diffusion: velocity # velocity | constant
+          surface: fixed      # fixed | tangential | inward
           radius: 2.1         # [l0]
           maxShift: 0.1       # [l0] a step
 \*---------------------------------------------------------------------------*/
@@ -58,6 +75,15 @@ private:
     scalar radius_;
     //- [m] a step
     scalar maxShift_;
+    //- D = A l0^2 instead of A l0 |u| dt
+    bool constantDiffusion_;
+    //- What the shift does at the free surface and within the radius of it
+    enum class surfaceTreatment
+    {
+        fixed,
+        tangential,
+        inward
+    } surface_;
     //- n0 of the radius [-]
     scalar n0_;
 };
