@@ -145,6 +145,14 @@ for A in 0.02 0.05 0.1 0.2 0.4; do
         want stillWater-$name-negativePressureKept && variant stillWater-$name-negativePressureKept 0 "$(ops $A $surface); $neg" ""
         want stillWater-$name-beta0.90 && variant stillWater-$name-beta0.90 0 "$(ops $A $surface); s/beta: 0.97/beta: 0.90/" ""
         want stillWater-$name-mixedWeight0.003 && variant stillWater-$name-mixedWeight0.003 0 "$(ops $A $surface); s/mixedWeight: 0.01/mixedWeight: 0.003/" ""
+        for close in 0.5 0.7 0.85; do
+            want $name-close$close && variant $name-close$close 0.02 "$(ops $A $surface); s/coefficient: $A/coefficient: $A\\n  closeDistance: $close/" ""
+            want stillWater-$name-close$close && variant stillWater-$name-close$close 0 "$(ops $A $surface); s/coefficient: $A/coefficient: $A\\n  closeDistance: $close/" ""
+        done
+        for guard in 0.5 0.7; do
+            want $name-guard$guard && variant $name-guard$guard 0.02 "$(ops $A $surface); s/coefficient: $A/coefficient: $A\\n  collision: {distance: $guard, restitution: 0.2}/" ""
+            want stillWater-$name-guard$guard && variant stillWater-$name-guard$guard 0 "$(ops $A $surface); s/coefficient: $A/coefficient: $A\\n  collision: {distance: $guard, restitution: 0.2}/" ""
+        done
         for dt in 5e-4 2.5e-4; do
             want $name-maxDeltaT$dt && variant $name-maxDeltaT$dt 0.02 "$(ops $A $surface)" "s/^maxDeltaT:.*/maxDeltaT: $dt/"
         done

@@ -53,6 +53,8 @@ Description
 
 #include "regularisation/particleRegularisation/particleRegularisation.H"
 
+#include <memory>
+
 namespace mps::regularisations
 {
 
@@ -84,6 +86,10 @@ private:
         tangential,
         inward
     } surface_;
+    //- Pairs closer than this are pushed apart in full at the surface too [m]
+    scalar closeDistance_;
+    //- Collisions applied before the shift, if any
+    std::unique_ptr<particleRegularisation> guard_;
     //- n0 of the radius [-]
     scalar n0_;
 };
