@@ -137,7 +137,7 @@ want stillWater-startOfStep-corrected-collision0.85-correctedDivergence && varia
 ops() { echo "$sos; $corrected; s/type: collision .*/type: shifting\\n  diffusion: constant\\n  surface: ${2:-tangential}/; s/distance: 0.5 .*/coefficient: $1/; /restitution: 0.2/d"; }
 neg='s/clipNegativePressure: true/clipNegativePressure: false/'
 for A in 0.02 0.05 0.1 0.2 0.4; do
-    for surface in tangential inward; do
+    for surface in tangential inward fixed; do
         name=startOfStep-corrected-ops$A; [ $surface = tangential ] || name=$name-$surface
         want $name && variant $name 0.02 "$(ops $A $surface)" ""
         want stillWater-$name && variant stillWater-$name 0 "$(ops $A $surface)" ""
@@ -145,18 +145,23 @@ for A in 0.02 0.05 0.1 0.2 0.4; do
         want stillWater-$name-negativePressureKept && variant stillWater-$name-negativePressureKept 0 "$(ops $A $surface); $neg" ""
         want stillWater-$name-beta0.90 && variant stillWater-$name-beta0.90 0 "$(ops $A $surface); s/beta: 0.97/beta: 0.90/" ""
         want stillWater-$name-mixedWeight0.003 && variant stillWater-$name-mixedWeight0.003 0 "$(ops $A $surface); s/mixedWeight: 0.01/mixedWeight: 0.003/" ""
-        for close in 0.5 0.7 0.85; do
-            want $name-close$close && variant $name-close$close 0.02 "$(ops $A $surface); s/coefficient: $A/coefficient: $A\\n  closeDistance: $close/" ""
-            want stillWater-$name-close$close && variant stillWater-$name-close$close 0 "$(ops $A $surface); s/coefficient: $A/coefficient: $A\\n  closeDistance: $close/" ""
-        done
-        for guard in 0.5 0.7; do
+        for guard in 0.5 0.7 0.85; do
             want $name-guard$guard && variant $name-guard$guard 0.02 "$(ops $A $surface); s/coefficient: $A/coefficient: $A\\n  collision: {distance: $guard, restitution: 0.2}/" ""
             want stillWater-$name-guard$guard && variant stillWater-$name-guard$guard 0 "$(ops $A $surface); s/coefficient: $A/coefficient: $A\\n  collision: {distance: $guard, restitution: 0.2}/" ""
+            for dt in 5e-4 2.5e-4; do
+                want $name-guard$guard-maxDeltaT$dt && variant $name-guard$guard-maxDeltaT$dt 0.02 "$(ops $A $surface); s/coefficient: $A/coefficient: $A\\n  collision: {distance: $guard, restitution: 0.2}/" "s/^maxDeltaT:.*/maxDeltaT: $dt/"
+            done
         done
         for dt in 5e-4 2.5e-4; do
             want $name-maxDeltaT$dt && variant $name-maxDeltaT$dt 0.02 "$(ops $A $surface)" "s/^maxDeltaT:.*/maxDeltaT: $dt/"
         done
     done
+done
+# Lind's velocity-scaled shifting in the bulk (D = A l0 |u| dt), collisions at 0.85 l0 first
+lind() { echo "$sos; $corrected; s/type: collision .*/type: shifting/; s/distance: 0.5 .*/coefficient: $1\\n  collision: {distance: 0.85, restitution: 0.2}/; /restitution: 0.2$/d"; }
+for A in 2 10; do
+    want startOfStep-corrected-lind$A-guard0.85 && variant startOfStep-corrected-lind$A-guard0.85 0.02 "$(lind $A)" ""
+    want stillWater-startOfStep-corrected-lind$A-guard0.85 && variant stillWater-startOfStep-corrected-lind$A-guard0.85 0 "$(lind $A)" ""
 done
 for n in "${names[@]}"; do
     [[ " ${variants[*]} " == *" $n "* ]] || { echo "$(basename "$0"): no variant '$n' (the names are in the script)" >&2; exit 1; }

@@ -341,3 +341,81 @@ TEST(shifting, inwardKeepsTheShiftIntoTheWater)
     EXPECT_GT(drop["inward"], 0.05 * l0);
     EXPECT_LT(std::abs(drop["tangential"]), 0.01 * l0);
 }
+
+TEST(shifting, aCollisionEntryCollidesFirstThenShifts)
+{
+    // In the bulk of a lattice (a surface flagged far away), a head-on pair at 0.4 l0: the
+    // collisions of the `collision` entry turn it round and report what they take out; the shift
+    // then moves the pair apart.
+    const double l0 = 0.01, v = 0.7, e = 0.2;
+    particles p = test::squareLattice(13, 13, l0);
+    p.freeSurface.assign(p.size(), 0);
+    p.freeSurface[0] = 1;
+    const std::size_t a = 6 * 13 + 6, b = 6 * 13 + 7;
+    p.position[a].x() += 0.3 * l0;
+    p.position[b].x() -= 0.3 * l0;
+    p.velocity[a] = vector(v, 0.0);
+    p.velocity[b] = vector(-v, 0.0);
+    const double gap = (p.position[b] - p.position[a]).norm();
+    neighbourList list;
+    list.build(p.position, 2.1 * l0);
+    const dictionary dict = dictionary::parse(
+        "diffusion: constant\ncoefficient: 0.1\ncollision: {distance: 0.5, restitution: 0.2}\n", "system/mpsSchemes");
+    const regularisations::shifting model(dict, l0);
+    const auto result = model.apply(p, list, 1e-3, false);
+    EXPECT_NEAR(p.velocity[a].x(), -e * v, 1e-14);
+    EXPECT_NEAR(result.kineticEnergyChange, -(1.0 - e * e) * v * v, 1e-14);
+    EXPECT_GT((p.position[b] - p.position[a]).norm(), gap + 0.01 * l0);
+    EXPECT_NE(model.description().find("collision"), std::string::npos);
+}
+
+TEST(shifting, aDropOfTwoSurfaceParticlesIsPushedApart)
+{
+    // Two surface particles alone, 0.4 l0 apart: their gradients agree on no normal, so the shift
+    // is the bulk's and parts them (a normal taken from the pair itself would cancel it).
+    const double l0 = 0.01;
+    for (const std::string surface : {"tangential", "inward"})
+    {
+        particles p;
+        p.append(vector(0.0, 0.0), particleType::fluid, 0, 0);
+        p.append(vector(0.1 * l0, 0.39 * l0), particleType::fluid, 1, 0);
+        p.freeSurface.assign(p.size(), 1);
+        const double gap = (p.position[1] - p.position[0]).norm();
+        neighbourList list;
+        list.build(p.position, 2.1 * l0);
+        const dictionary dict =
+            dictionary::parse("diffusion: constant\ncoefficient: 0.1\nsurface: " + surface + "\n", "system/mpsSchemes");
+        regularisations::shifting(dict, l0).apply(p, list, 1e-3, true);
+        EXPECT_GT((p.position[1] - p.position[0]).norm(), gap + 0.05 * l0) << surface;
+    }
+}
+
+TEST(shifting, movesNothingNextToAMovingWall)
+{
+    // A displaced fluid particle one spacing from a wall column: shifted while the wall is at
+    // rest, left alone while the wall moves (a paddle's stroke is not to be added to).
+    const double l0 = 0.01;
+    for (const bool moving : {false, true})
+    {
+        particles p = test::squareLattice(9, 9, l0);
+        for (std::size_t k = 0; k < p.size(); ++k)
+            if (k % 9 == 0)
+            {
+                p.type[k] = particleType::wall;
+                if (moving) p.velocity[k] = vector(0.1, 0.0);
+            }
+        p.freeSurface.assign(p.size(), 0);
+        p.freeSurface[8] = 1;
+        const std::size_t next = 4 * 9 + 1;
+        p.position[next] += vector(0.0, 0.2 * l0);
+        const vector before = p.position[next];
+        neighbourList list;
+        list.build(p.position, 2.1 * l0);
+        const dictionary dict = dictionary::parse("diffusion: constant\ncoefficient: 0.1\n", "system/mpsSchemes");
+        regularisations::shifting(dict, l0).apply(p, list, 1e-3, true);
+        if (moving)
+            EXPECT_EQ(p.position[next], before);
+        else
+            EXPECT_GT((p.position[next] - before).norm(), 0.01 * l0);
+    }
+}

@@ -1,5 +1,5 @@
-#include "regularisation/shifting/shifting.H"
 #include "regularisation/collision/collision.H"
+#include "regularisation/shifting/shifting.H"
 
 #include "core/parallel.H"
 #include "io/dictionary.H"
@@ -15,7 +15,10 @@ namespace mps::regularisations
 namespace
 {
 const particleRegularisation::table::add<shifting> registration("shifting");
-}
+//- The mean grad C of the surface particles in range, as a fraction of a flat surface's, under
+//  which they are taken to have no common normal
+constexpr scalar weakNormal = 0.5;
+} // namespace
 
 shifting::shifting(const dictionary& dict, scalar l0) : l0_(l0)
 {
@@ -32,14 +35,20 @@ shifting::shifting(const dictionary& dict, scalar l0) : l0_(l0)
     surface_ = surface == "fixed"        ? surfaceTreatment::fixed
                : surface == "tangential" ? surfaceTreatment::tangential
                                          : surfaceTreatment::inward;
-    const scalar closeDistance = dict.getOrDefault<double>("closeDistance", 0.0);
-    if (!(closeDistance >= 0.0 && closeDistance < radius))
-        dict.fail("closeDistance", "keyword 'closeDistance': expected a value in [0, radius) l0");
-    closeDistance_ = closeDistance * l0;
     if (dict.found("collision")) guard_ = std::make_unique<collision>(dict.subDict("collision"), l0);
     radius_ = radius * l0;
     maxShift_ = maxShift * l0;
     n0_ = kernel::computeLatticeConstants(radius_, l0).n0;
+    // |grad C| of a particle of a flat surface of the lattice: the half of the stencil below it
+    const int m = int(std::ceil(radius)) + 1;
+    scalar sum = 0.0;
+    for (int i = -m; i <= m; ++i)
+        for (int j = -m; j < 0; ++j)
+        {
+            const scalar r = l0 * std::hypot(scalar(i), scalar(j));
+            if (r < radius_) sum += kernel::weight(r, radius_) / (r * r) * (-j * l0);
+        }
+    flatSurfaceGradient_ = nDim / n0_ * sum;
 }
 
 std::string shifting::description() const
@@ -49,90 +58,85 @@ std::string shifting::description() const
                                                                      : "inward";
     return "shifting, coefficient " + dictionary::text(coefficient_)
            + (constantDiffusion_ ? " (D = A l0^2)" : " (D = A l0 |u| dt)") + ", surface " + surface + ", radius "
-           + dictionary::text(radius_) + " m, at most " + dictionary::text(maxShift_) + " m a step";
+           + dictionary::text(radius_) + " m, at most " + dictionary::text(maxShift_) + " m a step"
+           + (guard_ ? "; first " + guard_->description() : "");
 }
 
 particleRegularisation::correction shifting::apply(particles& p, const neighbourList& list, scalar dt,
                                                    bool predicted) const
 {
     const scalar re2 = radius_ * radius_;
-    const correction guardResult = guard_ ? guard_->apply(p, list, dt, predicted) : correction{};
+    // The collisions first, on the positions as they are
+    const correction guarded = guard_ ? guard_->apply(p, list, dt, predicted) : correction{};
     // The surface of the last pressure step. Before the first one nothing is flagged, and a
     // shift then would pull the surface particles out of the water: no shift in that step.
-    if (std::none_of(p.freeSurface.begin(), p.freeSurface.end(), [](std::uint8_t f) { return f != 0; }))
-        return guardResult;
-    // Particles at or next to the free surface stay where they are.
-    std::vector<std::uint8_t> nearSurface(p.size(), 0);
+    if (std::none_of(p.freeSurface.begin(), p.freeSurface.end(), [](std::uint8_t f) { return f != 0; })) return guarded;
+    // The particles at or next to the free surface (the surface treatment is theirs), and those
+    // next to a moving wall (a paddle): the particles there are crowded and thinned by the
+    // wall's own motion, and a shift would add to its stroke, so they are not shifted.
+    std::vector<std::uint8_t> nearSurface(p.size(), 0), nearMovingWall(p.size(), 0);
     forEachParticle(p.size(),
                     [&](std::size_t i)
                     {
                         if (p.type[i] != particleType::fluid) return;
-                        if (p.freeSurface[i])
-                        {
-                            nearSurface[i] = 1;
-                            return;
-                        }
+                        if (p.freeSurface[i]) nearSurface[i] = 1;
                         for (const std::int32_t j : list.neighbours(i))
                         {
-                            if (p.freeSurface[j] && (p.position[j] - p.position[i]).squaredNorm() < re2)
-                            {
-                                nearSurface[i] = 1;
-                                return;
-                            }
+                            if ((p.position[j] - p.position[i]).squaredNorm() >= re2) continue;
+                            if (p.freeSurface[j]) nearSurface[i] = 1;
+                            if (p.type[j] != particleType::fluid && p.velocity[j].squaredNorm() > 0.0)
+                                nearMovingWall[i] = 1;
                         }
                     });
-    // The concentration gradient (D/n0) sum_j r_ij w_ij / r_ij^2 of every fluid particle, and
-    // the part of it from the pairs closer than closeDistance
+    // The concentration gradient (D/n0) sum_j r_ij w_ij / r_ij^2 of every fluid particle
     const scalar factor = nDim / n0_;
-    const scalar close2 = closeDistance_ * closeDistance_;
-    std::vector<vector> gradC(p.size(), vector::Zero()), gradClose(p.size(), vector::Zero());
+    std::vector<vector> gradC(p.size(), vector::Zero());
     forEachParticle(p.size(),
                     [&](std::size_t i)
                     {
                         if (p.type[i] != particleType::fluid) return;
-                        vector R = vector::Zero(), Rclose = vector::Zero();
+                        vector R = vector::Zero();
                         for (const std::int32_t j : list.neighbours(i))
                         {
                             const vector rij = p.position[j] - p.position[i];
                             const scalar r2 = rij.squaredNorm();
                             if (r2 >= re2 || r2 == 0.0) continue;
-                            const vector term = kernel::weight(std::sqrt(r2), radius_) / r2 * rij;
-                            R += term;
-                            if (r2 < close2) Rclose += term;
+                            R += kernel::weight(std::sqrt(r2), radius_) / r2 * rij;
                         }
                         gradC[i] = factor * R;
-                        gradClose[i] = factor * Rclose;
                     });
     std::vector<vector> shift(p.size(), vector::Zero());
     forEachParticle(p.size(),
                     [&](std::size_t i)
                     {
-                        if (p.type[i] != particleType::fluid) return;
+                        if (p.type[i] != particleType::fluid || nearMovingWall[i]) return;
                         vector g = gradC[i];
                         if (nearSurface[i])
                         {
                             if (surface_ == surfaceTreatment::fixed) return;
                             // The surface normal: the mean concentration gradient of the surface
-                            // particles in range without their close pairs (it points into the
-                            // water); of the rest, only the part along the surface is kept. The
-                            // close pairs are pushed apart in full.
-                            vector m = p.freeSurface[i] ? vector(gradC[i] - gradClose[i]) : vector::Zero();
+                            // particles in range (it points into the water); only the part of
+                            // the shift along the surface is kept.
+                            vector m = p.freeSurface[i] ? gradC[i] : vector::Zero();
+                            int surfaceParticles = p.freeSurface[i] ? 1 : 0;
                             for (const std::int32_t j : list.neighbours(i))
                                 if (p.freeSurface[j] && p.type[j] == particleType::fluid
                                     && (p.position[j] - p.position[i]).squaredNorm() < re2)
-                                    m += gradC[j] - gradClose[j];
+                                {
+                                    m += gradC[j];
+                                    ++surfaceParticles;
+                                }
+                            // Where the surface particles' gradients do not agree on a normal (a
+                            // drop, a jet, spray) there is no surface to keep: the shift is the
+                            // bulk's, which pushes a close pair apart.
                             const scalar length = m.norm();
-                            if (length == 0.0) return;
-                            const vector n = m / length;
-                            vector close = gradClose[i];
-                            g -= close;
-                            // n points into the water: the shift -D g keeps its inward part
-                            const scalar gn = g.dot(n);
-                            if (gn > 0.0 || surface_ == surfaceTreatment::tangential) g -= gn * n;
-                            // The close pairs push a particle into the water, never out of it.
-                            const scalar cn = close.dot(n);
-                            if (cn > 0.0) close -= cn * n;
-                            g += close;
+                            if (length > 0.0 && length >= weakNormal * surfaceParticles * flatSurfaceGradient_)
+                            {
+                                const vector n = m / length;
+                                // n points into the water: the shift -D g keeps its inward part
+                                const scalar gn = g.dot(n);
+                                if (gn > 0.0 || surface_ == surfaceTreatment::tangential) g -= gn * n;
+                            }
                         }
                         const scalar D = constantDiffusion_ ? coefficient_ * l0_ * l0_
                                                             : coefficient_ * l0_ * p.velocity[i].norm() * dt;
@@ -142,7 +146,7 @@ particleRegularisation::correction shifting::apply(particles& p, const neighbour
                         shift[i] = dr;
                     });
     // Positions only: the kinetic energy is left as it was.
-    correction result = guardResult;
+    correction result = guarded;
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         if (shift[i].squaredNorm() == 0.0) continue;

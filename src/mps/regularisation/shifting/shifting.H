@@ -35,7 +35,22 @@ Description
       other are then kept apart by nothing: in the standing wave they
       clumped and the run blew up (doc/waves.md);
     - `inward`: only an outward part is taken out; a shift into the water is
-      kept, so such a pair is pulled apart.
+      kept, so such a pair is pulled apart. It pumps: in still water it
+      moved the surface down by 38 J/m in 6 s, the pressure step pushed it
+      back up, and the flume's waves grew (doc/waves.md).
+
+    Where the surface particles in range do not agree on a normal (their
+    mean grad C under half a flat surface's: a drop, a jet, spray), the
+    shift is the bulk's, which parts a close pair.
+
+    Next to a moving wall (a wall or dummy particle with a velocity: a
+    paddle) nothing is shifted: the particles there are crowded and thinned
+    by the wall's own motion, and a shift would add to its stroke.
+
+    With a `collision` entry (the collision model's entries), collisions
+    are applied first, on the positions as they are: shifting keeps the
+    bulk ordered, the collisions keep close pairs at the surface and in
+    violent flows apart.
 
     The passes read the positions as they were before them, so the result
     depends neither on the loop order nor on the number of threads.
@@ -48,6 +63,7 @@ Description
           surface: fixed      # fixed | tangential | inward
           radius: 2.1         # [l0]
           maxShift: 0.1       # [l0] a step
+          collision: {distance: 0.85, restitution: 0.2}   # optional
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -86,10 +102,10 @@ private:
         tangential,
         inward
     } surface_;
-    //- Pairs closer than this are pushed apart in full at the surface too [m]
-    scalar closeDistance_;
     //- Collisions applied before the shift, if any
     std::unique_ptr<particleRegularisation> guard_;
+    //- |grad C| of a particle of a flat surface of the lattice [1/m]
+    scalar flatSurfaceGradient_;
     //- n0 of the radius [-]
     scalar n0_;
 };
