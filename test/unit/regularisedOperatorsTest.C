@@ -369,24 +369,69 @@ TEST(shifting, aCollisionEntryCollidesFirstThenShifts)
     EXPECT_NE(model.description().find("collision"), std::string::npos);
 }
 
-TEST(shifting, aDropOfTwoSurfaceParticlesIsPushedApart)
+TEST(shifting, aDropOfSurfaceParticlesIsPushedApart)
 {
-    // Two surface particles alone, 0.4 l0 apart: their gradients agree on no normal, so the shift
-    // is the bulk's and parts them (a normal taken from the pair itself would cancel it).
+    // A drop of three surface particles, a pair 0.4 l0 apart and a third in range of the upper
+    // one only: the gradients of the pair's lower particle and its neighbours agree on no normal
+    // (their sum is the third's small pull, under half a flat surface's, and not zero), so its
+    // shift is the bulk's and parts the pair; a normal taken from that sum lies near the pair's
+    // axis and would cancel most of it.
     const double l0 = 0.01;
     for (const std::string surface : {"tangential", "inward"})
     {
         particles p;
         p.append(vector(0.0, 0.0), particleType::fluid, 0, 0);
         p.append(vector(0.1 * l0, 0.39 * l0), particleType::fluid, 1, 0);
+        p.append(vector(-0.3 * l0, 2.3 * l0), particleType::fluid, 2, 0);
         p.freeSurface.assign(p.size(), 1);
-        const double gap = (p.position[1] - p.position[0]).norm();
+        const vector axis = (p.position[1] - p.position[0]).normalized();
+        const vector lower = p.position[0];
         neighbourList list;
         list.build(p.position, 2.1 * l0);
         const dictionary dict =
             dictionary::parse("diffusion: constant\ncoefficient: 0.1\nsurface: " + surface + "\n", "system/mpsSchemes");
-        regularisations::shifting(dict, l0).apply(p, list, 1e-3, true);
-        EXPECT_GT((p.position[1] - p.position[0]).norm(), gap + 0.05 * l0) << surface;
+        const auto result = regularisations::shifting(dict, l0).apply(p, list, 1e-3, true);
+        // The lower one moves away from the upper one by the whole capped shift, 0.1 l0 (about
+        // 0.04 l0 with the normal taken out)
+        EXPECT_GT(-(p.position[0] - lower).dot(axis), 0.08 * l0) << surface;
+        EXPECT_EQ(result.particles, 3u) << surface;
+    }
+}
+
+TEST(shifting, reportsTheSumOfItsShifts)
+{
+    // The energy ledger's displacement is the sum of what the positions moved.
+    const double l0 = 0.01;
+    particles p = disorderedLattice(10, 8, l0, 0.2, 17);
+    p.freeSurface.assign(p.size(), 0);
+    for (std::size_t k = 70; k < 80; ++k) p.freeSurface[k] = 1;
+    const std::vector<vector> before = p.position;
+    neighbourList list;
+    list.build(p.position, 2.1 * l0);
+    const dictionary dict =
+        dictionary::parse("diffusion: constant\ncoefficient: 0.1\nsurface: inward\n", "system/mpsSchemes");
+    const auto result = regularisations::shifting(dict, l0).apply(p, list, 1e-3, true);
+    vector moved = vector::Zero();
+    for (std::size_t k = 0; k < p.size(); ++k) moved += p.position[k] - before[k];
+    EXPECT_GT(result.displacement.norm(), 0.01 * l0);
+    EXPECT_NEAR((result.displacement - moved).norm(), 0.0, 1e-12 * l0);
+}
+
+TEST(collision, reportsTheDisplacementOfItsVelocityChangeOnEitherConfiguration)
+{
+    // A particle hitting a fixed wall particle: its velocity change dv moves it by dt dv within
+    // the step, on r* at once, on r^n with u^{n+1}; the ledger counts dt dv either way.
+    const double l0 = 0.01, v = 0.5, e = 0.2, dt = 1e-3;
+    for (const bool predicted : {true, false})
+    {
+        particles p;
+        p.append(vector(0.0, 0.0), particleType::fluid, 0, 0);
+        p.append(vector(0.0, -0.4 * l0), particleType::wall, 1, 0);
+        p.velocity[0] = vector(0.0, -v);
+        neighbourList list;
+        list.build(p.position, l0);
+        const auto result = regularisations::collision(0.5 * l0, e).apply(p, list, dt, predicted);
+        EXPECT_NEAR(result.displacement.y(), dt * (1.0 + e) * v, 1e-15) << predicted;
     }
 }
 

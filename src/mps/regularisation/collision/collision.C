@@ -86,7 +86,9 @@ particleRegularisation::correction collision::apply(particles& p, const neighbou
         if (!collided[i]) continue;
         ++result.particles;
         result.kineticEnergyChange += 0.5 * (p.velocity[i].squaredNorm() - before[i].squaredNorm());
-        if (predicted) result.displacement += dt * changes[i];
+        // On r* the particle moves with the change now, on r^n with u^{n+1} at the end of the
+        // step: dt times the change either way.
+        result.displacement += dt * changes[i];
     }
     return result;
 }

@@ -50,8 +50,9 @@ public:
         //- Change of their kinetic energy per unit mass of one particle, sum_i (|u_i'|^2 - |u_i|^2) / 2
         //  [m^2/s^2]: negative where the model takes energy out (the solver's energy ledger)
         scalar kineticEnergyChange = 0.0;
-        //- Sum of the position changes of the particles, sum_i (r_i' - r_i) [m]: the change of
-        //  their potential energy is -g . displacement per unit mass (the energy ledger)
+        //- Sum of the position changes the model makes in the step, sum_i dr_i [m], the motion
+        //  a velocity change dv_i brings within the step (dt dv_i) included: the change of the
+        //  potential energy is -g . displacement per unit mass (the energy ledger)
         vector displacement = vector::Zero();
     };
 

@@ -71,9 +71,10 @@ particleRegularisation::correction shifting::apply(particles& p, const neighbour
     // The surface of the last pressure step. Before the first one nothing is flagged, and a
     // shift then would pull the surface particles out of the water: no shift in that step.
     if (std::none_of(p.freeSurface.begin(), p.freeSurface.end(), [](std::uint8_t f) { return f != 0; })) return guarded;
-    // The particles at or next to the free surface (the surface treatment is theirs), and those
-    // next to a moving wall (a paddle): the particles there are crowded and thinned by the
-    // wall's own motion, and a shift would add to its stroke, so they are not shifted.
+    // The fluid particles at or next to the free surface (the `surface` treatment is theirs; a
+    // dry wall particle is flagged too, but it is not the water's surface), and those next to a
+    // moving wall (a paddle), which are not shifted: the particles there are crowded and thinned
+    // by the wall's own motion, and a shift would add to its stroke.
     std::vector<std::uint8_t> nearSurface(p.size(), 0), nearMovingWall(p.size(), 0);
     forEachParticle(p.size(),
                     [&](std::size_t i)
@@ -83,12 +84,12 @@ particleRegularisation::correction shifting::apply(particles& p, const neighbour
                         for (const std::int32_t j : list.neighbours(i))
                         {
                             if ((p.position[j] - p.position[i]).squaredNorm() >= re2) continue;
-                            if (p.freeSurface[j]) nearSurface[i] = 1;
+                            if (p.freeSurface[j] && p.type[j] == particleType::fluid) nearSurface[i] = 1;
                             if (p.type[j] != particleType::fluid && p.velocity[j].squaredNorm() > 0.0)
                                 nearMovingWall[i] = 1;
                         }
                     });
-    // The concentration gradient (D/n0) sum_j r_ij w_ij / r_ij^2 of every fluid particle
+    // The concentration gradient (d/n0) sum_j r_ij w_ij / r_ij^2 of every fluid particle
     const scalar factor = nDim / n0_;
     std::vector<vector> gradC(p.size(), vector::Zero());
     forEachParticle(p.size(),
@@ -115,8 +116,9 @@ particleRegularisation::correction shifting::apply(particles& p, const neighbour
                         {
                             if (surface_ == surfaceTreatment::fixed) return;
                             // The surface normal: the mean concentration gradient of the surface
-                            // particles in range (it points into the water); only the part of
-                            // the shift along the surface is kept.
+                            // particles in range (it points into the water); `tangential` keeps
+                            // the part of the shift along the surface, `inward` that and the
+                            // part into the water.
                             vector m = p.freeSurface[i] ? gradC[i] : vector::Zero();
                             int surfaceParticles = p.freeSurface[i] ? 1 : 0;
                             for (const std::int32_t j : list.neighbours(i))
@@ -145,7 +147,7 @@ particleRegularisation::correction shifting::apply(particles& p, const neighbour
                         if (length > maxShift_) dr *= maxShift_ / length;
                         shift[i] = dr;
                     });
-    // Positions only: the kinetic energy is left as it was.
+    // The shift moves positions only; the kinetic energy changed is the collisions'.
     correction result = guarded;
     for (std::size_t i = 0; i < p.size(); ++i)
     {

@@ -20,7 +20,8 @@ Description
       2017) at a fixed Courant number: still water is kept ordered too, and
       the shift per second grows as deltaT shrinks.
 
-    The shift is capped at `maxShift` l0 a step. Velocities are not changed.
+    The shift is capped at `maxShift` l0 a step. It changes no velocity (the
+    collisions of a `collision` entry do).
 
     At the free surface grad C points into the water because the stencil is
     truncated, not because the particles are disordered. For the particles
@@ -39,9 +40,9 @@ Description
       moved the surface down by 38 J/m in 6 s, the pressure step pushed it
       back up, and the flume's waves grew (doc/waves.md).
 
-    Where the surface particles in range do not agree on a normal (their
-    mean grad C under half a flat surface's: a drop, a jet, spray), the
-    shift is the bulk's, which parts a close pair.
+    With `tangential` or `inward`, where the surface particles in range do
+    not agree on a normal (their mean grad C under half a flat surface's: a
+    drop, a jet, spray), the shift is the bulk's, which parts a close pair.
 
     Next to a moving wall (a wall or dummy particle with a velocity: a
     paddle) nothing is shifted: the particles there are crowded and thinned
