@@ -69,3 +69,12 @@ TEST(weight, vanishesOutsideRadiusAndAtZero)
     EXPECT_EQ(mps::kernel::weight(3.0, 2.1), 0.0);
     EXPECT_EQ(mps::kernel::weight(0.0, 2.1), 0.0);
 }
+
+TEST(latticeConstants, flatSurfaceSum)
+{
+    // The half stencil below a surface particle, re = 2.1 l0: four neighbours, at (0, -1),
+    // (+-1, -1) and (0, -2) l0, give (2/n0) sum = 0.49235 / l0.
+    const double l0 = 0.01, re = 2.1 * l0;
+    const double n0 = mps::kernel::computeLatticeConstants(re, l0).n0;
+    EXPECT_NEAR(2.0 / n0 * mps::kernel::flatSurfaceSum(re, l0) * l0, 0.49235, 1e-4);
+}

@@ -32,6 +32,13 @@ public:
         double kinetic = 0.0;
         //- by moving particles up or down
         double potential = 0.0;
+
+        energyChange& operator+=(const energyChange& other)
+        {
+            kinetic += other.kinetic;
+            potential += other.potential;
+            return *this;
+        }
     };
     //- ... by the particle regularisation over the run
     energyChange regularisationEnergy;

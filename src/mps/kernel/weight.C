@@ -31,4 +31,25 @@ latticeConstants computeLatticeConstants(scalar re, scalar l0, int dimension)
     return {sumW, sumW > 0.0 ? sumR2W / sumW : 0.0};
 }
 
+scalar flatSurfaceSum(scalar re, scalar l0, int dimension)
+{
+    // The lattice below a surface at height 0: the last coordinate negative; the surface row's
+    // own neighbours pull sideways and cancel.
+    const int m = static_cast<int>(std::ceil(re / l0)) + 1;
+    const int mz = dimension == 3 ? m : 0;
+    scalar sum = 0.0;
+    for (int i = -m; i <= m; ++i)
+    {
+        for (int k = -mz; k <= mz; ++k)
+        {
+            for (int j = -m; j < 0; ++j)
+            {
+                const scalar r = l0 * std::sqrt(scalar(i * i + j * j + k * k));
+                sum += weight(r, re) / (r * r) * (-j * l0);
+            }
+        }
+    }
+    return sum;
+}
+
 } // namespace mps::kernel

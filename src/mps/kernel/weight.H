@@ -29,4 +29,8 @@ struct latticeConstants
 //  the particle itself excluded.
 latticeConstants computeLatticeConstants(scalar re, scalar l0, int dimension = nDim);
 
+//- |sum_j r_ij w(r_ij) / |r_ij|^2| of a particle on the flat surface of a lattice (the half of
+//  its stencil below it) [1/m]; times d/n0 it is the concentration gradient there
+scalar flatSurfaceSum(scalar re, scalar l0, int dimension = nDim);
+
 } // namespace mps::kernel

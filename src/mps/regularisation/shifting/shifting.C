@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+#include <vector>
 
 namespace mps::regularisations
 {
@@ -15,6 +17,8 @@ namespace mps::regularisations
 namespace
 {
 const particleRegularisation::table::add<shifting> registration("shifting");
+//- The `surface` entries, in the order of shifting::surfaceTreatment
+const std::vector<std::string> surfaceNames{"fixed", "tangential", "inward"};
 //- The mean grad C of the surface particles in range, as a fraction of a flat surface's, under
 //  which they are taken to have no common normal
 constexpr scalar weakNormal = 0.5;
@@ -31,31 +35,18 @@ shifting::shifting(const dictionary& dict, scalar l0) : l0_(l0)
     if (!(maxShift > 0.0 && maxShift < 0.5))
         dict.fail("maxShift", "keyword 'maxShift': expected a value in (0, 0.5) l0");
     constantDiffusion_ = dict.getChoice("diffusion", {"velocity", "constant"}, "velocity") == "constant";
-    const std::string surface = dict.getChoice("surface", {"fixed", "tangential", "inward"}, "fixed");
-    surface_ = surface == "fixed"        ? surfaceTreatment::fixed
-               : surface == "tangential" ? surfaceTreatment::tangential
-                                         : surfaceTreatment::inward;
+    const std::string surface = dict.getChoice("surface", surfaceNames, "fixed");
+    surface_ = surfaceTreatment(std::find(surfaceNames.begin(), surfaceNames.end(), surface) - surfaceNames.begin());
     if (dict.found("collision")) guard_ = std::make_unique<collision>(dict.subDict("collision"), l0);
     radius_ = radius * l0;
     maxShift_ = maxShift * l0;
     n0_ = kernel::computeLatticeConstants(radius_, l0).n0;
-    // |grad C| of a particle of a flat surface of the lattice: the half of the stencil below it
-    const int m = int(std::ceil(radius)) + 1;
-    scalar sum = 0.0;
-    for (int i = -m; i <= m; ++i)
-        for (int j = -m; j < 0; ++j)
-        {
-            const scalar r = l0 * std::hypot(scalar(i), scalar(j));
-            if (r < radius_) sum += kernel::weight(r, radius_) / (r * r) * (-j * l0);
-        }
-    flatSurfaceGradient_ = nDim / n0_ * sum;
+    flatSurfaceGradient_ = nDim / n0_ * kernel::flatSurfaceSum(radius_, l0);
 }
 
 std::string shifting::description() const
 {
-    const char* surface = surface_ == surfaceTreatment::fixed        ? "fixed"
-                          : surface_ == surfaceTreatment::tangential ? "tangential"
-                                                                     : "inward";
+    const std::string& surface = surfaceNames[std::size_t(surface_)];
     return "shifting, coefficient " + dictionary::text(coefficient_)
            + (constantDiffusion_ ? " (D = A l0^2)" : " (D = A l0 |u| dt)") + ", surface " + surface + ", radius "
            + dictionary::text(radius_) + " m, at most " + dictionary::text(maxShift_) + " m a step"
