@@ -136,6 +136,8 @@ want stillWater-startOfStep-corrected-collision0.85-correctedDivergence && varia
 # Khayyer et al. 2017's optimised shifting)
 ops() { echo "$sos; $corrected; s/type: collision .*/type: shifting\\n  diffusion: constant\\n  surface: ${2:-tangential}/; s/distance: 0.5 .*/coefficient: $1/; /restitution: 0.2/d"; }
 neg='s/clipNegativePressure: true/clipNegativePressure: false/'
+# ... and collisions first, at the distance given in l0 (the shifting model's `collision` entry)
+guard() { echo "s/^  coefficient: \\(.*\\)/  coefficient: \\1\\n  collision: {distance: $1, restitution: 0.2}/"; }
 for A in 0.02 0.05 0.1 0.2 0.4; do
     for surface in tangential inward fixed; do
         name=startOfStep-corrected-ops$A; [ $surface = tangential ] || name=$name-$surface
@@ -146,10 +148,10 @@ for A in 0.02 0.05 0.1 0.2 0.4; do
         want stillWater-$name-beta0.90 && variant stillWater-$name-beta0.90 0 "$(ops $A $surface); s/beta: 0.97/beta: 0.90/" ""
         want stillWater-$name-mixedWeight0.003 && variant stillWater-$name-mixedWeight0.003 0 "$(ops $A $surface); s/mixedWeight: 0.01/mixedWeight: 0.003/" ""
         for guard in 0.5 0.7 0.85; do
-            want $name-guard$guard && variant $name-guard$guard 0.02 "$(ops $A $surface); s/coefficient: $A/coefficient: $A\\n  collision: {distance: $guard, restitution: 0.2}/" ""
-            want stillWater-$name-guard$guard && variant stillWater-$name-guard$guard 0 "$(ops $A $surface); s/coefficient: $A/coefficient: $A\\n  collision: {distance: $guard, restitution: 0.2}/" ""
+            want $name-guard$guard && variant $name-guard$guard 0.02 "$(ops $A $surface); $(guard $guard)" ""
+            want stillWater-$name-guard$guard && variant stillWater-$name-guard$guard 0 "$(ops $A $surface); $(guard $guard)" ""
             for dt in 5e-4 2.5e-4; do
-                want $name-guard$guard-maxDeltaT$dt && variant $name-guard$guard-maxDeltaT$dt 0.02 "$(ops $A $surface); s/coefficient: $A/coefficient: $A\\n  collision: {distance: $guard, restitution: 0.2}/" "s/^maxDeltaT:.*/maxDeltaT: $dt/"
+                want $name-guard$guard-maxDeltaT$dt && variant $name-guard$guard-maxDeltaT$dt 0.02 "$(ops $A $surface); $(guard $guard)" "s/^maxDeltaT:.*/maxDeltaT: $dt/"
             done
         done
         for dt in 5e-4 2.5e-4; do
@@ -158,13 +160,13 @@ for A in 0.02 0.05 0.1 0.2 0.4; do
     done
 done
 # Lind's velocity-scaled shifting in the bulk (D = A l0 |u| dt), collisions at 0.85 l0 first
-lind() { echo "$sos; $corrected; s/type: collision .*/type: shifting/; s/distance: 0.5 .*/coefficient: $1\\n  collision: {distance: 0.85, restitution: 0.2}/; /restitution: 0.2$/d"; }
+lind() { echo "$sos; $corrected; s/type: collision .*/type: shifting/; s/distance: 0.5 .*/coefficient: $1/; /restitution: 0.2$/d; $(guard 0.85)"; }
 for A in 2 10; do
     want startOfStep-corrected-lind$A-guard0.85 && variant startOfStep-corrected-lind$A-guard0.85 0.02 "$(lind $A)" ""
     want stillWater-startOfStep-corrected-lind$A-guard0.85 && variant stillWater-startOfStep-corrected-lind$A-guard0.85 0 "$(lind $A)" ""
 done
 # The density feedback at a fixed rate per second, not per step: mixedWeight scaled with dt^2
-guarded="$(ops 0.1 fixed); s/coefficient: 0.1/coefficient: 0.1\\n  collision: {distance: 0.85, restitution: 0.2}/"
+guarded="$(ops 0.1 fixed); $(guard 0.85)"
 want startOfStep-corrected-ops0.1-fixed-guard0.85-maxDeltaT5e-4-mixedWeight0.0025 && variant startOfStep-corrected-ops0.1-fixed-guard0.85-maxDeltaT5e-4-mixedWeight0.0025 0.02 "$guarded; s/mixedWeight: 0.01/mixedWeight: 0.0025/" 's/^maxDeltaT:.*/maxDeltaT: 5e-4/'
 want startOfStep-corrected-ops0.1-fixed-guard0.85-maxDeltaT2.5e-4-mixedWeight0.000625 && variant startOfStep-corrected-ops0.1-fixed-guard0.85-maxDeltaT2.5e-4-mixedWeight0.000625 0.02 "$guarded; s/mixedWeight: 0.01/mixedWeight: 0.000625/" 's/^maxDeltaT:.*/maxDeltaT: 2.5e-4/'
 for n in "${names[@]}"; do
