@@ -22,7 +22,7 @@ variant()  # NAME AMPLITUDE SED_ON_mpsSchemes SED_ON_controlDict
     local dir="$work/$1"
     rm -rf "$dir"; mkdir -p "$work"; cp -r "$project/tutorials/waveFlume" "$dir"
     # The standard scheme unless the variant keeps the tutorial's own (doc/waves.md)
-    [ "$1" = waveFlumeTutorial ] || cp "$project/benchmarks/modules/standardScheme/system/mpsSchemes" "$dir/system/"
+    [[ "$1" == *waveFlumeTutorial* ]] || cp "$project/benchmarks/modules/standardScheme/system/mpsSchemes" "$dir/system/"
     rm -rf "$dir/constant/waveProperties" "$dir"/[0-9]* "$dir/postProcessing" "$dir"/log.*
     /usr/bin/python3 - "$dir/system/particleDict" "$2" <<'PY'
 import sys, math
@@ -178,6 +178,24 @@ for pair in 5e-4:0.0025 2.5e-4:0.000625 5e-4:0.005 2.5e-4:0.0025; do
         name=${prefix}startOfStep-corrected-ops0.1-fixed-guard0.85-maxDeltaT$dt-mixedWeight$weight
         want $name && variant $name "$([ -z "$prefix" ] && echo 0.02 || echo 0)" "$guarded; s/mixedWeight: 0.01/mixedWeight: $weight/" "s/^maxDeltaT:.*/maxDeltaT: $dt/"
         want $name-beta0.93 && variant $name-beta0.93 "$([ -z "$prefix" ] && echo 0.02 || echo 0)" "$guarded; s/mixedWeight: 0.01/mixedWeight: $weight/; s/beta: 0.97/beta: 0.93/" "s/^maxDeltaT:.*/maxDeltaT: $dt/"
+    done
+done
+# The tutorial's own scheme (shifting, g = dt / 0.1 s), still water, at dt0/2 and dt0/4, and with
+# p = 0 only where an auxiliary cell is empty (freeSurface.dirichlet: emptyCell; -emptyCellD: cells
+# of side D l0)
+emptyCell() { echo "s/^  beta: 0.97/  beta: 0.97\\n  dirichlet: emptyCell\\n  cellSize: $1/"; }
+for prefix in "" stillWater-; do
+    a=$([ -z "$prefix" ] && echo 0.02 || echo 0)
+    for option in "" -emptyCell -emptyCell1.5 -emptyCell2; do
+        size=${option#-emptyCell}
+        edit=$([ -z "$option" ] || emptyCell "${size:-1.0}")
+        [ -z "$prefix$option" ] || { want ${prefix}waveFlumeTutorial$option && variant ${prefix}waveFlumeTutorial$option $a "$edit" ""; }
+        for dt in 5e-4 2.5e-4; do
+            want ${prefix}waveFlumeTutorial$option-maxDeltaT$dt && variant ${prefix}waveFlumeTutorial$option-maxDeltaT$dt $a "$edit" "s/^maxDeltaT:.*/maxDeltaT: $dt/"
+            # ... with the shift a step scaled with dt (A = 0.1 dt / 1e-3 s: the same diffusion a second)
+            A=$(/usr/bin/python3 -c "print(0.1 * $dt / 1e-3)")
+            want ${prefix}waveFlumeTutorial$option-maxDeltaT$dt-shift$A && variant ${prefix}waveFlumeTutorial$option-maxDeltaT$dt-shift$A $a "$edit${edit:+; }s/coefficient: 0.1 /coefficient: $A /" "s/^maxDeltaT:.*/maxDeltaT: $dt/"
+        done
     done
 done
 for n in "${names[@]}"; do

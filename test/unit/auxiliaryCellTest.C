@@ -2,6 +2,7 @@
 #include "freeSurface/auxiliaryCell24/auxiliaryCell24.H"
 #include "freeSurface/auxiliaryCell8/auxiliaryCell8.H"
 #include "io/dictionary.H"
+#include "kernel/weight.H"
 #include "neighbour/neighbourList.H"
 #include "operators/operators.H"
 #include "testLattice.H"
@@ -28,7 +29,7 @@ flagged classify(particles& p)
     neighbourList list;
     list.build(p.position, spray.reach() * (1 + 1e-9));
     operators::numberDensity(p, list, 2.1 * l0, p.numberDensity);
-    layer.markFreeSurface(p, kernel::computeLatticeConstants(2.1 * l0, l0).n0);
+    layer.markFreeSurface(p, kernel::computeLatticeConstants(2.1 * l0, l0).n0, list);
     flagged f;
     layer.markSurfaceLayer(p, list, f.layer);
     spray.markSpray(p, list, f.spray);
@@ -98,4 +99,41 @@ TEST(auxiliaryCell, reachCoversTheBlock)
     const freeSurface::auxiliaryCells cells(0.02);
     EXPECT_NEAR(cells.reach(1), 1.5 * 0.02 * std::sqrt(2.0), 1e-15);
     EXPECT_NEAR(cells.reach(2), 2.5 * 0.02 * std::sqrt(2.0), 1e-15);
+}
+
+// dirichlet: emptyCell. In a block of water, the 8 neighbours of one particle are moved 0.15 l0
+// away from it: its number density falls under beta n0 (delta0 flags it), but each of its 8
+// auxiliary cells still holds one, so the emptyCell set does not take it; the top row is in both.
+TEST(auxiliaryCell, emptyCellDirichletSetSkipsAHoleInTheBulk)
+{
+    particles p = test::squareLattice(20, 12, l0);
+    const std::size_t centre = 6 * 20 + 10;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const vector d = p.position[i] - p.position[centre];
+        if (i != centre && d.norm() < 1.5 * l0) p.position[i] += 0.15 * l0 * d.normalized();
+    }
+    const scalar n0 = kernel::computeLatticeConstants(2.1 * l0, l0).n0;
+    neighbourList list;
+    list.build(p.position, 3.1 * l0);
+    operators::numberDensity(p, list, 2.1 * l0, p.numberDensity);
+    ASSERT_LT(p.numberDensity[centre], 0.97 * n0);
+
+    const auto mark = [&](const std::string& dirichlet)
+    {
+        const auto criterion = freeSurface::freeSurfaceCriterion::New(
+            dictionary::parse("type: numberDensity\nbeta: 0.97\ndirichlet: " + dirichlet + "\n", "freeSurface"), l0);
+        EXPECT_GE(3.1 * l0, criterion->dirichletReach());
+        criterion->markFreeSurface(p, n0, list);
+        return p.freeSurface;
+    };
+    const std::vector<std::uint8_t> delta0 = mark("numberDensity"), emptyCell = mark("emptyCell");
+    EXPECT_TRUE(delta0[centre]);
+    EXPECT_FALSE(emptyCell[centre]);
+    for (std::size_t ix = 3; ix < 17; ++ix)
+    {
+        EXPECT_TRUE(delta0[11 * 20 + ix]) << "top row, column " << ix;
+        EXPECT_TRUE(emptyCell[11 * 20 + ix]) << "top row, column " << ix;
+        EXPECT_FALSE(emptyCell[9 * 20 + ix]) << "third row from the top, column " << ix;
+    }
 }

@@ -41,7 +41,7 @@ void curvatureOf(particles& p, const std::string& model, bool allParticles = fal
     list.build(p.position, st.reach() * (1 + 1e-9));
     operators::numberDensity(p, list, 2.1 * l0, p.numberDensity);
     const freeSurface::auxiliaryCell8 criterion(dictionary::parse("beta: 0.97\n", "freeSurface"), l0);
-    criterion.markFreeSurface(p, kernel::computeLatticeConstants(2.1 * l0, l0).n0);
+    criterion.markFreeSurface(p, kernel::computeLatticeConstants(2.1 * l0, l0).n0, list);
     st.addFields(p);
     auto& layer = p.fields.get<std::uint8_t>("surfaceLayer");
     criterion.markSurfaceLayer(p, list, layer);

@@ -6,7 +6,7 @@ using namespace mps;
 
 scalar mpsSolver::listRadius() const
 {
-    scalar radius = disc_.largestRadius();
+    scalar radius = std::max(disc_.largestRadius(), freeSurface_->dirichletReach());
     if (surfaceTension_)
     {
         radius = std::max({radius, surfaceTension_->reach(), freeSurface_->layerReach()});

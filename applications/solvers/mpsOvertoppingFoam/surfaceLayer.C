@@ -9,7 +9,7 @@ void mpsSolver::surfaceTensionForce()
     // The layer at the positions of the start of the step: delta0 from n, then delta1 when the
     // auxiliaryCell8 criterion selects it.
     operators::numberDensity(particles_, nearList(), disc_.reNumberDensity, particles_.numberDensity);
-    freeSurface_->markFreeSurface(particles_, disc_.numberDensity.n0);
+    freeSurface_->markFreeSurface(particles_, disc_.numberDensity.n0, list_);
     auto& layer = particles_.fields.get<std::uint8_t>(freeSurface::freeSurfaceCriterion::layerField);
     freeSurface_->markSurfaceLayer(particles_, list_, layer);
     surfaceTension_->computeCurvature(particles_, list_, layer, tensionCarriers_);

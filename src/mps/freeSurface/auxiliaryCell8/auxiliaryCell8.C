@@ -10,10 +10,7 @@ namespace
 const freeSurfaceCriterion::table::add<auxiliaryCell8> registration("auxiliaryCell8");
 }
 
-auxiliaryCell8::auxiliaryCell8(const dictionary& dict, scalar l0)
-    : freeSurfaceCriterion(dict), cells_(dict, l0), l0_(l0)
-{
-}
+auxiliaryCell8::auxiliaryCell8(const dictionary& dict, scalar l0) : freeSurfaceCriterion(dict, l0), l0_(l0) {}
 
 void auxiliaryCell8::markSurfaceLayer(const particles& p, const neighbourList& list,
                                       std::vector<std::uint8_t>& layer) const
@@ -23,14 +20,14 @@ void auxiliaryCell8::markSurfaceLayer(const particles& p, const neighbourList& l
                     [&](std::size_t i)
                     {
                         if (p.type[i] != particleType::fluid || !p.freeSurface[i]) return;
-                        layer[i] = auxiliaryCells::innerCount(cells_.occupancy(p, list, i, 1)) <= 7;
+                        layer[i] = auxiliaryCells::innerCount(cells().occupancy(p, list, i, 1)) <= 7;
                     });
 }
 
 std::string auxiliaryCell8::description() const
 {
     return freeSurfaceCriterion::description()
-           + "; surface layer by auxiliaryCell8, d_sc = " + std::to_string(cells_.cellSize() / l0_) + " l0";
+           + "; surface layer by auxiliaryCell8, d_sc = " + std::to_string(cells().cellSize() / l0_) + " l0";
 }
 
 } // namespace mps::freeSurface

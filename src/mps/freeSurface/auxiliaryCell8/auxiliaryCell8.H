@@ -33,12 +33,11 @@ public:
     void addFields(particles& p) const override { p.addField<std::uint8_t>(layerField); }
     void markSurfaceLayer(const particles& p, const neighbourList& list,
                           std::vector<std::uint8_t>& layer) const override;
-    scalar layerReach() const override { return cells_.reach(1); }
+    scalar layerReach() const override { return cells().reach(1); }
     bool hasOwnLayer() const override { return true; }
     std::string description() const override;
 
 private:
-    auxiliaryCells cells_;
     scalar l0_;
 };
 

@@ -1,6 +1,8 @@
 #include "freeSurface/freeSurfaceCriterion/freeSurfaceCriterion.H"
 
 #include "core/parallel.H"
+#include "io/dictionary.H"
+#include "neighbour/neighbourList.H"
 
 namespace mps::freeSurface
 {
@@ -10,7 +12,10 @@ std::unique_ptr<freeSurfaceCriterion> freeSurfaceCriterion::New(const dictionary
     return table::New(dict.getOrDefault<std::string>("type", "numberDensity"), dict, "type", dict, l0);
 }
 
-freeSurfaceCriterion::freeSurfaceCriterion(const dictionary& dict) : beta_(dict.getOrDefault<double>("beta", 0.97))
+freeSurfaceCriterion::freeSurfaceCriterion(const dictionary& dict, scalar l0)
+    : beta_(dict.getOrDefault<double>("beta", 0.97)),
+      emptyCell_(dict.getChoice("dirichlet", {"numberDensity", "emptyCell"}, "numberDensity") == "emptyCell"),
+      cells_(dict, l0)
 {
     if (!(beta_ > 0.0 && beta_ < 1.0))
     {
@@ -18,13 +23,23 @@ freeSurfaceCriterion::freeSurfaceCriterion(const dictionary& dict) : beta_(dict.
     }
 }
 
-void freeSurfaceCriterion::markFreeSurface(particles& p, scalar n0) const
+void freeSurfaceCriterion::markFreeSurface(particles& p, scalar n0, const neighbourList& list) const
 {
     const scalar threshold = beta_ * n0;
-    forEachParticle(p.size(), [&](std::size_t i)
-                    { p.freeSurface[i] = p.type[i] != particleType::dummy && p.numberDensity[i] < threshold; });
+    forEachParticle(p.size(),
+                    [&](std::size_t i)
+                    {
+                        bool surface = p.type[i] != particleType::dummy && p.numberDensity[i] < threshold;
+                        if (surface && emptyCell_)
+                            surface = auxiliaryCells::innerCount(cells_.occupancy(p, list, i, 1)) <= 7;
+                        p.freeSurface[i] = surface;
+                    });
 }
 
-std::string freeSurfaceCriterion::description() const { return "p = 0 where n* < " + dictionary::text(beta_) + " n0"; }
+std::string freeSurfaceCriterion::description() const
+{
+    return "p = 0 where n* < " + dictionary::text(beta_) + " n0"
+           + (emptyCell_ ? " and one of the 8 auxiliary cells around is empty" : "");
+}
 
 } // namespace mps::freeSurface

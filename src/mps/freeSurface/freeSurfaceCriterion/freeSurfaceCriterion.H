@@ -8,7 +8,11 @@ Description
 
       the free-surface particles, delta0 (paper eq. 6): n*_i < beta n0 for a
         fluid or wall particle. They get the Dirichlet value p = 0 in the
-        pressure Poisson equation, whichever criterion is chosen;
+        pressure Poisson equation, whichever criterion is chosen. With
+        `dirichlet: emptyCell` a particle of delta0 keeps p = 0 only when one
+        of the 8 auxiliary cells around it (freeSurface/auxiliaryCells) is
+        empty, so that a hole in the water's bulk (n* low, no air beside) is
+        not a free surface [decision, doc/waves.md, session 14];
       the surface layer, where surface tension acts: the fluid particles of
         delta0 (numberDensity), or those of them that pass a further test
         (auxiliaryCell8, delta1).
@@ -17,11 +21,15 @@ Description
         freeSurface:
           type: numberDensity   # a registered criterion (mpsOvertoppingFoam -listModels)
           beta: 0.97            # threshold on n* / n0 [-], default 0.97
+          dirichlet: numberDensity  # p = 0 on delta0 (default), or emptyCell: on
+                                # the particles of delta0 with an empty auxiliary cell
+          cellSize: 1.0         # d_sc [l0] of the auxiliary cells (emptyCell)
           ...                   # the entries of the criterion
 \*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "core/particles.H"
+#include "freeSurface/auxiliaryCells/auxiliaryCells.H"
 #include "io/runTimeSelectionTable.H"
 
 #include <cstdint>
@@ -49,15 +57,19 @@ public:
     //- The criterion of freeSurface.type (default numberDensity), dict being the freeSurface entry
     static std::unique_ptr<freeSurfaceCriterion> New(const dictionary& dict, scalar l0);
 
-    //- Reads beta
-    explicit freeSurfaceCriterion(const dictionary& dict);
+    //- Reads beta and the Dirichlet set (l0 [m] for the auxiliary cells)
+    freeSurfaceCriterion(const dictionary& dict, scalar l0);
     virtual ~freeSurfaceCriterion() = default;
 
     //- Add the particle fields the criterion writes (the surface layer, when it has its own)
     virtual void addFields(particles&) const {}
 
-    //- delta0 into p.freeSurface, from p.numberDensity (n*) and the reference n0
-    void markFreeSurface(particles& p, scalar n0) const;
+    //- The Dirichlet particles into p.freeSurface, from p.numberDensity (n*), the reference n0 and,
+    //  for dirichlet: emptyCell, the neighbours of list (reaching dirichletReach())
+    void markFreeSurface(particles& p, scalar n0, const neighbourList& list) const;
+
+    //- Distance the list handed to markFreeSurface must reach [m] (0: the list is not read)
+    scalar dirichletReach() const { return emptyCell_ ? cells_.reach(1) : 0.0; }
 
     //- The surface layer into layer (sized to the particles), from p.freeSurface
     virtual void markSurfaceLayer(const particles& p, const neighbourList& list,
@@ -75,8 +87,15 @@ public:
     //- Threshold on n* / n0 [-]
     scalar beta() const { return beta_; }
 
+protected:
+    //- The auxiliary cells of side cellSize (the emptyCell set, the auxiliaryCell8 layer)
+    const auxiliaryCells& cells() const { return cells_; }
+
 private:
     scalar beta_;
+    //- p = 0 only where an auxiliary cell is empty (dirichlet: emptyCell)
+    bool emptyCell_;
+    auxiliaryCells cells_;
 };
 
 } // namespace mps::freeSurface

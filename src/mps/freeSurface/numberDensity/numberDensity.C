@@ -8,7 +8,7 @@ namespace
 const freeSurfaceCriterion::table::add<numberDensity> registration("numberDensity");
 }
 
-numberDensity::numberDensity(const dictionary& dict, scalar) : freeSurfaceCriterion(dict) {}
+numberDensity::numberDensity(const dictionary& dict, scalar l0) : freeSurfaceCriterion(dict, l0) {}
 
 void numberDensity::markSurfaceLayer(const particles& p, const neighbourList&, std::vector<std::uint8_t>& layer) const
 {

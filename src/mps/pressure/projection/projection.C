@@ -54,7 +54,7 @@ void projection::apply(particles& p, const neighbourList& nearList, const neighb
     }
     {
         phaseTimers::scope timer(timers, phaseTimers::freeSurface);
-        criterion_.markFreeSurface(p, disc_.numberDensity.n0);
+        criterion_.markFreeSurface(p, disc_.numberDensity.n0, list);
     }
     {
         phaseTimers::scope timer(timers, phaseTimers::assembly);
