@@ -182,19 +182,24 @@ for pair in 5e-4:0.0025 2.5e-4:0.000625 5e-4:0.005 2.5e-4:0.0025; do
 done
 # The tutorial's own scheme (shifting, g = dt / 0.1 s), still water, at dt0/2 and dt0/4, and with
 # p = 0 only where an auxiliary cell is empty (freeSurface.dirichlet: emptyCell; -emptyCellD: cells
-# of side D l0)
+# of side D l0), the shift's velocity correction (-correctVelocity)
 emptyCell() { echo "s/^  beta: 0.97/  beta: 0.97\\n  dirichlet: emptyCell\\n  cellSize: $1/"; }
+correctVelocity='s/^  coefficient: 0.1 /  correctVelocity: true\n  coefficient: 0.1 /'
 for prefix in "" stillWater-; do
     a=$([ -z "$prefix" ] && echo 0.02 || echo 0)
     for option in "" -emptyCell -emptyCell1.5 -emptyCell2; do
         size=${option#-emptyCell}
-        edit=$([ -z "$option" ] || emptyCell "${size:-1.0}")
-        [ -z "$prefix$option" ] || { want ${prefix}waveFlumeTutorial$option && variant ${prefix}waveFlumeTutorial$option $a "$edit" ""; }
-        for dt in 5e-4 2.5e-4; do
-            want ${prefix}waveFlumeTutorial$option-maxDeltaT$dt && variant ${prefix}waveFlumeTutorial$option-maxDeltaT$dt $a "$edit" "s/^maxDeltaT:.*/maxDeltaT: $dt/"
-            # ... with the shift a step scaled with dt (A = 0.1 dt / 1e-3 s: the same diffusion a second)
-            A=$(/usr/bin/python3 -c "print(0.1 * $dt / 1e-3)")
-            want ${prefix}waveFlumeTutorial$option-maxDeltaT$dt-shift$A && variant ${prefix}waveFlumeTutorial$option-maxDeltaT$dt-shift$A $a "$edit${edit:+; }s/coefficient: 0.1 /coefficient: $A /" "s/^maxDeltaT:.*/maxDeltaT: $dt/"
+        for velocity in "" -correctVelocity; do
+            edit=$([ -z "$option" ] || emptyCell "${size:-1.0}")
+            [ -z "$velocity" ] || edit="$edit${edit:+; }$correctVelocity"
+            name=${prefix}waveFlumeTutorial$option$velocity
+            [ -z "$prefix$option$velocity" ] || { want $name && variant $name $a "$edit" ""; }
+            for dt in 5e-4 2.5e-4; do
+                want $name-maxDeltaT$dt && variant $name-maxDeltaT$dt $a "$edit" "s/^maxDeltaT:.*/maxDeltaT: $dt/"
+                # ... with the shift a step scaled with dt (A = 0.1 dt / 1e-3 s: the same diffusion a second)
+                A=$(/usr/bin/python3 -c "print(0.1 * $dt / 1e-3)")
+                want $name-maxDeltaT$dt-shift$A && variant $name-maxDeltaT$dt-shift$A $a "$edit${edit:+; }s/coefficient: 0.1 /coefficient: $A /" "s/^maxDeltaT:.*/maxDeltaT: $dt/"
+            done
         done
     done
 done

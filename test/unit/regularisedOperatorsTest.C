@@ -464,3 +464,39 @@ TEST(shifting, movesNothingNextToAMovingWall)
             EXPECT_GT((p.position[next] - before).norm(), 0.01 * l0);
     }
 }
+
+// correctVelocity: in a linear flow u = (a + b y, c x) on a disordered block, every shifted
+// particle leaves with the flow's velocity at its new position (the corrected gradient is exact for
+// a linear field), and the kinetic energy the model reports is the change it made. Without the entry
+// the velocities are left as they were.
+TEST(shifting, correctVelocityGivesTheLinearFlowAtTheShiftedPosition)
+{
+    const double l0 = 0.01;
+    particles p = disorderedLattice(14, 14, l0, 0.15, 5);
+    p.freeSurface.assign(p.size(), 0);
+    p.freeSurface[0] = 1;
+    const auto flow = [](const vector& x) { return vector(0.1 + 3.0 * x.y(), -2.0 * x.x()); };
+    for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = flow(p.position[i]);
+    neighbourList list;
+    list.build(p.position, 2.1 * l0);
+    const dictionary entries =
+        dictionary::parse("diffusion: constant\ncoefficient: 0.1\ncorrectVelocity: true\n", "system/mpsSchemes");
+    particles q = p;
+    const auto result = regularisations::shifting(entries, l0).apply(p, list, 1e-3, false);
+    ASSERT_GT(result.particles, 20u);
+    std::size_t moved = 0;
+    scalar kinetic = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        kinetic += 0.5 * (p.velocity[i].squaredNorm() - q.velocity[i].squaredNorm());
+        if (p.position[i] == q.position[i]) continue;
+        ++moved;
+        EXPECT_NEAR((p.velocity[i] - flow(p.position[i])).norm(), 0.0, 1e-12) << "particle " << i;
+    }
+    EXPECT_EQ(moved, result.particles);
+    EXPECT_NEAR(result.kineticEnergyChange, kinetic, 1e-15);
+    const std::vector<vector> before = q.velocity;
+    const dictionary plain = dictionary::parse("diffusion: constant\ncoefficient: 0.1\n", "system/mpsSchemes");
+    EXPECT_GT(regularisations::shifting(plain, l0).apply(q, list, 1e-3, false).particles, 20u);
+    EXPECT_EQ(q.velocity, before);
+}

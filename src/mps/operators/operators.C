@@ -47,6 +47,30 @@ void divergence(const particles& p, const neighbourList& list, const std::vector
                     });
 }
 
+namespace
+{
+
+//- The transpose of the corrected velocity gradient at particle i, M_i^-1 sum_j w_ij r_ij (u_j - u_i)^T / |r_ij|^2:
+//  for a linear u, u_j - u_i = G r_ij, the sum is M_i G^T
+tensor correctedGradientTransposeAt(const particles& p, const neighbourList& list, const std::vector<vector>& u,
+                                    scalar re, scalar n0, scalar conditionLimit, std::size_t i)
+{
+    tensor moment = tensor::Zero(), sum = tensor::Zero();
+    for (const std::int32_t j : list.neighbours(i))
+    {
+        if (p.type[j] == particleType::dummy) continue;
+        const vector rij = p.position[j] - p.position[i];
+        const scalar r2 = rij.squaredNorm();
+        const scalar w = weight(std::sqrt(r2), re);
+        if (w <= 0.0) continue;
+        moment.noalias() += (w / r2) * rij * rij.transpose();
+        sum.noalias() += (w / r2) * (u[j] - u[i]) * rij.transpose();
+    }
+    return momentCorrected(moment, tensor(sum.transpose()), n0, conditionLimit);
+}
+
+} // namespace
+
 void correctedDivergence(const particles& p, const neighbourList& list, const std::vector<vector>& u, scalar re,
                          scalar n0, scalar conditionLimit, std::vector<scalar>& result)
 {
@@ -55,20 +79,14 @@ void correctedDivergence(const particles& p, const neighbourList& list, const st
                     [&](std::size_t i)
                     {
                         if (p.type[i] == particleType::dummy) return;
-                        tensor moment = tensor::Zero(), sum = tensor::Zero();
-                        for (const std::int32_t j : list.neighbours(i))
-                        {
-                            if (p.type[j] == particleType::dummy) continue;
-                            const vector rij = p.position[j] - p.position[i];
-                            const scalar r2 = rij.squaredNorm();
-                            const scalar w = weight(std::sqrt(r2), re);
-                            if (w <= 0.0) continue;
-                            moment.noalias() += (w / r2) * rij * rij.transpose();
-                            sum.noalias() += (w / r2) * (u[j] - u[i]) * rij.transpose();
-                        }
-                        // grad u = sum M^-1, and M is symmetric: div u = trace(M^-1 sum^T)
-                        result[i] = momentCorrected(moment, tensor(sum.transpose()), n0, conditionLimit).trace();
+                        result[i] = correctedGradientTransposeAt(p, list, u, re, n0, conditionLimit, i).trace();
                     });
+}
+
+tensor correctedGradient(const particles& p, const neighbourList& list, const std::vector<vector>& u, scalar re,
+                         scalar n0, scalar conditionLimit, std::size_t i)
+{
+    return correctedGradientTransposeAt(p, list, u, re, n0, conditionLimit, i).transpose();
 }
 
 void numberDensityRateDivergence(const particles& p, const neighbourList& list, const std::vector<vector>& u, scalar re,

@@ -60,6 +60,11 @@ template <class Sum> Sum momentCorrected(const tensor& moment, const Sum& sum, s
 void correctedDivergence(const particles& p, const neighbourList& list, const std::vector<vector>& u, scalar re,
                          scalar n0, scalar conditionLimit, std::vector<scalar>& result);
 
+//- The corrected gradient of u at particle i, G_ab = du_a/dx_b, exact for any linear u on a stencil
+//  whose moment matrix is invertible (the uncorrected form where it is not, as above)
+tensor correctedGradient(const particles& p, const neighbourList& list, const std::vector<vector>& u, scalar re,
+                         scalar n0, scalar conditionLimit, std::size_t i);
+
 //- Divergence as the rate of change of the number density (Khayyer & Gotoh 2009,
 //  doi:10.1016/j.coastaleng.2008.10.004): <div u>_i = -(1/n0) Dn_i/Dt
 //  = (1/n0) sum_{j != i, r_ij < re} re (u_j - u_i).r_ij / |r_ij|^3, exact for w = re/r - 1,

@@ -5,6 +5,7 @@
 #include "io/dictionary.H"
 #include "kernel/weight.H"
 #include "neighbour/neighbourList.H"
+#include "operators/operators.H"
 
 #include <algorithm>
 #include <cmath>
@@ -22,6 +23,9 @@ const std::vector<std::string> surfaceNames{"fixed", "tangential", "inward"};
 //- The mean grad C of the surface particles in range, as a fraction of a flat surface's, under
 //  which they are taken to have no common normal
 constexpr scalar weakNormal = 0.5;
+//- The velocity gradient of correctVelocity: the uncorrected form where the stencil's moment matrix
+//  has an eigenvalue under this fraction of the lattice's (the corrected pressure gradient's default)
+constexpr scalar gradientConditionLimit = 0.1;
 } // namespace
 
 shifting::shifting(const dictionary& dict, scalar l0) : l0_(l0)
@@ -35,6 +39,7 @@ shifting::shifting(const dictionary& dict, scalar l0) : l0_(l0)
     if (!(maxShift > 0.0 && maxShift < 0.5))
         dict.fail("maxShift", "keyword 'maxShift': expected a value in (0, 0.5) l0");
     constantDiffusion_ = dict.getChoice("diffusion", {"velocity", "constant"}, "velocity") == "constant";
+    correctVelocity_ = dict.getOrDefault<bool>("correctVelocity", false);
     const std::string surface = dict.getChoice("surface", surfaceNames, "fixed");
     surface_ = surfaceTreatment(std::find(surfaceNames.begin(), surfaceNames.end(), surface) - surfaceNames.begin());
     if (dict.found("collision")) guard_ = std::make_unique<collision>(dict.subDict("collision"), l0);
@@ -50,6 +55,7 @@ std::string shifting::description() const
     return "shifting, coefficient " + dictionary::text(coefficient_)
            + (constantDiffusion_ ? " (D = A l0^2)" : " (D = A l0 |u| dt)") + ", surface " + surface + ", radius "
            + dictionary::text(radius_) + " m, at most " + dictionary::text(maxShift_) + " m a step"
+           + (correctVelocity_ ? ", velocity corrected to the shifted position" : "")
            + (guard_ ? "; first " + guard_->description() : "");
 }
 
@@ -131,13 +137,32 @@ particleRegularisation::correction shifting::apply(particles& p, const neighbour
                         if (length > maxShift_) dr *= maxShift_ / length;
                         shift[i] = dr;
                     });
-    // The shift moves positions only; the kinetic energy changed is the collisions'.
+    // The velocity at the shifted position, from the velocities and positions before the shift
+    std::vector<vector> velocityChange(p.size(), vector::Zero());
+    if (correctVelocity_)
+    {
+        forEachParticle(p.size(),
+                        [&](std::size_t i)
+                        {
+                            if (shift[i].squaredNorm() == 0.0) return;
+                            velocityChange[i] = operators::correctedGradient(p, list, p.velocity, radius_, n0_,
+                                                                             gradientConditionLimit, i)
+                                                * shift[i];
+                        });
+    }
+    // Without correctVelocity the shift moves positions only, and the kinetic energy changed is
+    // the collisions'.
     correction result = guarded;
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         if (shift[i].squaredNorm() == 0.0) continue;
-        p.position[i] += shift[i];
-        result.displacement += shift[i];
+        vector dr = shift[i];
+        if (predicted) dr += dt * velocityChange[i];
+        result.kineticEnergyChange +=
+            0.5 * ((p.velocity[i] + velocityChange[i]).squaredNorm() - p.velocity[i].squaredNorm());
+        p.velocity[i] += velocityChange[i];
+        p.position[i] += dr;
+        result.displacement += dr;
         ++result.particles;
     }
     return result;

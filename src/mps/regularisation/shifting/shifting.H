@@ -20,8 +20,13 @@ Description
       2017) at a fixed Courant number: still water is kept ordered too, and
       the shift per second grows as deltaT shrinks.
 
-    The shift is capped at `maxShift` l0 a step. It changes no velocity (the
-    collisions of a `collision` entry do).
+    The shift is capped at `maxShift` l0 a step. By default it changes no
+    velocity (the collisions of a `collision` entry do): a particle moved
+    carries its velocity to where the flow's differs. With `correctVelocity:
+    true` the velocity is corrected to the shifted position by a first-order
+    Taylor expansion, u_i += (grad u)_i dr_i (Xu, Stansby & Laurence 2009;
+    Lind et al. 2012), grad u by the corrected gradient over the fluid and
+    wall particles within the radius.
 
     At the free surface grad C points into the water because the stencil is
     truncated, not because the particles are disordered. For the particles
@@ -64,6 +69,7 @@ Description
           surface: fixed      # fixed | tangential | inward
           radius: 2.1         # [l0]
           maxShift: 0.1       # [l0] a step
+          correctVelocity: false  # u_i += (grad u)_i dr_i
           collision: {distance: 0.85, restitution: 0.2}   # optional
 \*---------------------------------------------------------------------------*/
 #pragma once
@@ -96,6 +102,8 @@ private:
     scalar maxShift_;
     //- D = A l0^2 instead of A l0 |u| dt
     bool constantDiffusion_;
+    //- u_i += (grad u)_i dr_i with the shift
+    bool correctVelocity_;
     //- What the shift does at the free surface and within the radius of it
     enum class surfaceTreatment
     {
