@@ -17,7 +17,7 @@ project=$(cd "$(dirname "$0")/.." && pwd)
 work=${1:-run/standingWave}; shift || true
 . "$project/etc/bashrc"
 
-variant()  # NAME AMPLITUDE SED_ON_mpsSchemes SED_ON_controlDict
+variant()  # NAME AMPLITUDE SED_ON_mpsSchemes SED_ON_controlDict [SED_ON_mpsSolution]
 {
     local dir="$work/$1"
     rm -rf "$dir"; mkdir -p "$work"; cp -r "$project/tutorials/waveFlume" "$dir"
@@ -46,6 +46,7 @@ PY
         >> "$dir/system/controlDict"
     [ -z "$3" ] || sed -i "$3" "$dir/system/mpsSchemes"
     [ -z "$4" ] || sed -i "$4" "$dir/system/controlDict"
+    [ -z "${5:-}" ] || sed -i "$5" "$dir/system/mpsSolution"
     (cd "$dir" && ./Allrun > /dev/null) || echo "== $1: the run failed (see $dir/log.*)"
     /usr/bin/python3 - "$dir" "$1" <<'PY'
 import sys, math, numpy as np
@@ -182,15 +183,20 @@ for pair in 5e-4:0.0025 2.5e-4:0.000625 5e-4:0.005 2.5e-4:0.0025; do
 done
 # The tutorial's own scheme (shifting, g = dt / 0.1 s), still water, at dt0/2 and dt0/4, and with
 # p = 0 only where an auxiliary cell is empty (freeSurface.dirichlet: emptyCell; -emptyCellD: cells
-# of side D l0), the shift's velocity correction (-correctVelocity)
+# of side D l0), the flags' hysteresis (-releaseR: a flagged particle stays flagged until n* >= R n0),
+# the shift's velocity correction (-correctVelocity)
 emptyCell() { echo "s/^  beta: 0.97/  beta: 0.97\\n  dirichlet: emptyCell\\n  cellSize: $1/"; }
 correctVelocity='s/^  coefficient: 0.1 /  correctVelocity: true\n  coefficient: 0.1 /'
 for prefix in "" stillWater-; do
     a=$([ -z "$prefix" ] && echo 0.02 || echo 0)
-    for option in "" -emptyCell -emptyCell1.5 -emptyCell2; do
+    for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0; do
         size=${option#-emptyCell}
         for velocity in "" -correctVelocity; do
-            edit=$([ -z "$option" ] || emptyCell "${size:-1.0}")
+            case $option in
+                "") edit="" ;;
+                -release*) edit="s/^  beta: 0.97/  beta: 0.97\\n  release: ${option#-release}/" ;;
+                *) edit=$(emptyCell "${size:-1.0}") ;;
+            esac
             [ -z "$velocity" ] || edit="$edit${edit:+; }$correctVelocity"
             name=${prefix}waveFlumeTutorial$option$velocity
             [ -z "$prefix$option$velocity" ] || { want $name && variant $name $a "$edit" ""; }
@@ -201,6 +207,14 @@ for prefix in "" stillWater-; do
                 want $name-maxDeltaT$dt-shift$A && variant $name-maxDeltaT$dt-shift$A $a "$edit${edit:+; }s/coefficient: 0.1 /coefficient: $A /" "s/^maxDeltaT:.*/maxDeltaT: $dt/"
             done
         done
+    done
+done
+# The same physics to the solver's tolerance: how far one run's loss a period is from another's
+# (the PPE tolerances of benchmarks/flumeEnsemble.sh's members)
+for tolerance in 0.8e-8 1.25e-8; do
+    want waveFlumeTutorial-tolerance$tolerance && variant waveFlumeTutorial-tolerance$tolerance 0.02 "" "" "s/^    tolerance: .*/    tolerance: $tolerance/"
+    for dt in 5e-4 2.5e-4; do
+        want waveFlumeTutorial-maxDeltaT$dt-tolerance$tolerance && variant waveFlumeTutorial-maxDeltaT$dt-tolerance$tolerance 0.02 "" "s/^maxDeltaT:.*/maxDeltaT: $dt/" "s/^    tolerance: .*/    tolerance: $tolerance/"
     done
 done
 for n in "${names[@]}"; do

@@ -137,3 +137,29 @@ TEST(auxiliaryCell, emptyCellDirichletSetSkipsAHoleInTheBulk)
         EXPECT_FALSE(emptyCell[9 * 20 + ix]) << "third row from the top, column " << ix;
     }
 }
+
+// release: a particle flagged in the last step stays flagged until n* >= release n0; one that was
+// not is flagged under beta n0 only. release under beta is an input error.
+TEST(freeSurfaceCriterion, releaseKeepsAFlaggedParticleUntilItsThreshold)
+{
+    particles p = test::squareLattice(4, 1, l0);
+    const scalar n0 = 6.5;
+    const auto criterion = freeSurface::freeSurfaceCriterion::New(
+        dictionary::parse("type: numberDensity\nbeta: 0.97\nrelease: 0.99\n", "freeSurface"), l0);
+    neighbourList list;
+    list.build(p.position, 2.1 * l0);
+    p.numberDensity = {0.98 * n0, 0.98 * n0, 0.995 * n0, 0.96 * n0};
+    p.freeSurface = {1, 0, 1, 0};
+    criterion->markFreeSurface(p, n0, list);
+    EXPECT_EQ(p.freeSurface, (std::vector<std::uint8_t>{1, 0, 0, 1}));
+
+    const auto noHysteresis = freeSurface::freeSurfaceCriterion::New(
+        dictionary::parse("type: numberDensity\nbeta: 0.97\n", "freeSurface"), l0);
+    p.freeSurface = {1, 0, 1, 0};
+    noHysteresis->markFreeSurface(p, n0, list);
+    EXPECT_EQ(p.freeSurface, (std::vector<std::uint8_t>{0, 0, 0, 1}));
+
+    EXPECT_THROW(freeSurface::freeSurfaceCriterion::New(
+                     dictionary::parse("type: numberDensity\nbeta: 0.97\nrelease: 0.95\n", "freeSurface"), l0),
+                 std::exception);
+}

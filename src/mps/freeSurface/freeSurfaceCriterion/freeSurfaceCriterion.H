@@ -12,7 +12,11 @@ Description
         `dirichlet: emptyCell` a particle of delta0 keeps p = 0 only when one
         of the 8 auxiliary cells around it (freeSurface/auxiliaryCells) is
         empty, so that a hole in the water's bulk (n* low, no air beside) is
-        not a free surface [decision, doc/waves.md, session 14];
+        not a free surface [decision, doc/waves.md, session 14]. With `release`
+        above beta the test has hysteresis: a particle flagged in the last
+        pressure step stays flagged until n* >= release n0, so that the flags
+        do not flip at every step on particle-scale jitter of n* (measured: a
+        fifth of the flagged particles flipped each step, whatever the step);
       the surface layer, where surface tension acts: the fluid particles of
         delta0 (numberDensity), or those of them that pass a further test
         (auxiliaryCell8, delta1).
@@ -21,6 +25,8 @@ Description
         freeSurface:
           type: numberDensity   # a registered criterion (mpsOvertoppingFoam -listModels)
           beta: 0.97            # threshold on n* / n0 [-], default 0.97
+          release: 0.97         # a particle of the last step's set leaves it only where
+                                # n* >= release n0 [-], default beta (no hysteresis)
           dirichlet: numberDensity  # p = 0 on delta0 (default), or emptyCell: on
                                 # the particles of delta0 with an empty auxiliary cell
           cellSize: 1.0         # d_sc [l0] of the auxiliary cells (emptyCell)
@@ -87,12 +93,16 @@ public:
     //- Threshold on n* / n0 [-]
     scalar beta() const { return beta_; }
 
+    //- Threshold on n* / n0 under which a particle flagged in the last step stays flagged [-]
+    scalar release() const { return release_; }
+
 protected:
     //- The auxiliary cells of side cellSize (the emptyCell set, the auxiliaryCell8 layer)
     const auxiliaryCells& cells() const { return cells_; }
 
 private:
     scalar beta_;
+    scalar release_;
     //- p = 0 only where an auxiliary cell is empty (dirichlet: emptyCell)
     bool emptyCell_;
     auxiliaryCells cells_;
