@@ -185,18 +185,20 @@ done
 # p = 0 only where an auxiliary cell is empty (freeSurface.dirichlet: emptyCell; -emptyCellD: cells
 # of side D l0), the flags' hysteresis (-releaseR: a flagged particle stays flagged until n* >= R n0),
 # the conservative pair form of the gradient, p_i + p_j, in place of the corrected one (-pairSum),
+# the negative pressures kept (-negativePressureKept),
 # the shift's velocity correction (-correctVelocity)
 emptyCell() { echo "s/^  beta: 0.97/  beta: 0.97\\n  dirichlet: emptyCell\\n  cellSize: $1/"; }
 correctVelocity='s/^  coefficient: 0.1 /  correctVelocity: true\n  coefficient: 0.1 /'
 for prefix in "" stillWater-; do
     a=$([ -z "$prefix" ] && echo 0.02 || echo 0)
-    for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0 -pairSum; do
+    for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0 -pairSum -negativePressureKept; do
         size=${option#-emptyCell}
         for velocity in "" -correctVelocity; do
             case $option in
                 "") edit="" ;;
                 -release*) edit="s/^  beta: 0.97/  beta: 0.97\\n  release: ${option#-release}/" ;;
                 -pairSum) edit="s/^  type: corrected .*/  type: pairSum/" ;;
+                -negativePressureKept) edit="s/clipNegativePressure: true/clipNegativePressure: false/" ;;
                 *) edit=$(emptyCell "${size:-1.0}") ;;
             esac
             [ -z "$velocity" ] || edit="$edit${edit:+; }$correctVelocity"
