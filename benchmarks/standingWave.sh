@@ -192,22 +192,23 @@ correctVelocity='s/^  coefficient: 0.1 /  correctVelocity: true\n  coefficient: 
 for prefix in "" stillWater-; do
     a=$([ -z "$prefix" ] && echo 0.02 || echo 0)
     for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0 -pairSum -negativePressureKept; do
-        size=${option#-emptyCell}
         for velocity in "" -correctVelocity; do
             case $option in
                 "") edit="" ;;
                 -release*) edit="s/^  beta: 0.97/  beta: 0.97\\n  release: ${option#-release}/" ;;
                 -pairSum) edit="s/^  type: corrected .*/  type: pairSum/" ;;
                 -negativePressureKept) edit="s/clipNegativePressure: true/clipNegativePressure: false/" ;;
-                *) edit=$(emptyCell "${size:-1.0}") ;;
+                -emptyCell) edit=$(emptyCell 1.0) ;;
+                *) edit=$(emptyCell "${option#-emptyCell}") ;;
             esac
             [ -z "$velocity" ] || edit="$edit${edit:+; }$correctVelocity"
             name=${prefix}waveFlumeTutorial$option$velocity
             [ -z "$prefix$option$velocity" ] || { want $name && variant $name $a "$edit" ""; }
-            for dt in 5e-4 2.5e-4; do
+            # ... at dt0/2 and dt0/4, and with the shift a step scaled with dt (A = 0.1 dt / 1e-3 s:
+            # the same diffusion a second)
+            for pair in 5e-4:0.05 2.5e-4:0.025; do
+                dt=${pair%:*} A=${pair#*:}
                 want $name-maxDeltaT$dt && variant $name-maxDeltaT$dt $a "$edit" "s/^maxDeltaT:.*/maxDeltaT: $dt/"
-                # ... with the shift a step scaled with dt (A = 0.1 dt / 1e-3 s: the same diffusion a second)
-                A=$(/usr/bin/python3 -c "print(0.1 * $dt / 1e-3)")
                 want $name-maxDeltaT$dt-shift$A && variant $name-maxDeltaT$dt-shift$A $a "$edit${edit:+; }s/coefficient: 0.1 /coefficient: $A /" "s/^maxDeltaT:.*/maxDeltaT: $dt/"
             done
         done

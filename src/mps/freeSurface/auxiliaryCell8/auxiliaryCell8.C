@@ -20,7 +20,7 @@ void auxiliaryCell8::markSurfaceLayer(const particles& p, const neighbourList& l
                     [&](std::size_t i)
                     {
                         if (p.type[i] != particleType::fluid || !p.freeSurface[i]) return;
-                        layer[i] = auxiliaryCells::innerCount(cells().occupancy(p, list, i, 1)) <= 7;
+                        layer[i] = emptyCellAround(p, list, i);
                     });
 }
 

@@ -37,8 +37,7 @@ void freeSurfaceCriterion::markFreeSurface(particles& p, scalar n0, const neighb
                         // Each particle reads its own flag of the last step only: no order dependence
                         const scalar limit = p.freeSurface[i] ? releaseThreshold : threshold;
                         bool surface = p.type[i] != particleType::dummy && p.numberDensity[i] < limit;
-                        if (surface && emptyCell_)
-                            surface = auxiliaryCells::innerCount(cells_.occupancy(p, list, i, 1)) <= 7;
+                        if (surface && emptyCell_) surface = emptyCellAround(p, list, i);
                         p.freeSurface[i] = surface;
                     });
 }

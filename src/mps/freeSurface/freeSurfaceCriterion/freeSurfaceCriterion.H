@@ -93,12 +93,15 @@ public:
     //- Threshold on n* / n0 [-]
     scalar beta() const { return beta_; }
 
-    //- Threshold on n* / n0 under which a particle flagged in the last step stays flagged [-]
-    scalar release() const { return release_; }
-
 protected:
     //- The auxiliary cells of side cellSize (the emptyCell set, the auxiliaryCell8 layer)
     const auxiliaryCells& cells() const { return cells_; }
+
+    //- Is one of the 8 auxiliary cells around particle i empty (n_np1 <= 7, paper eq. 17)?
+    bool emptyCellAround(const particles& p, const neighbourList& list, std::size_t i) const
+    {
+        return auxiliaryCells::innerCount(cells_.occupancy(p, list, i, 1)) <= 7;
+    }
 
 private:
     scalar beta_;

@@ -138,9 +138,10 @@ particleRegularisation::correction shifting::apply(particles& p, const neighbour
                         shift[i] = dr;
                     });
     // The velocity at the shifted position, from the velocities and positions before the shift
-    std::vector<vector> velocityChange(p.size(), vector::Zero());
+    std::vector<vector> velocityChange;
     if (correctVelocity_)
     {
+        velocityChange.assign(p.size(), vector::Zero());
         forEachParticle(p.size(),
                         [&](std::size_t i)
                         {
@@ -157,10 +158,13 @@ particleRegularisation::correction shifting::apply(particles& p, const neighbour
     {
         if (shift[i].squaredNorm() == 0.0) continue;
         vector dr = shift[i];
-        if (predicted) dr += dt * velocityChange[i];
-        result.kineticEnergyChange +=
-            0.5 * ((p.velocity[i] + velocityChange[i]).squaredNorm() - p.velocity[i].squaredNorm());
-        p.velocity[i] += velocityChange[i];
+        if (correctVelocity_)
+        {
+            const vector& du = velocityChange[i];
+            if (predicted) dr += dt * du;
+            result.kineticEnergyChange += 0.5 * ((p.velocity[i] + du).squaredNorm() - p.velocity[i].squaredNorm());
+            p.velocity[i] += du;
+        }
         p.position[i] += dr;
         result.displacement += dr;
         ++result.particles;
