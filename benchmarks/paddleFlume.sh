@@ -7,13 +7,18 @@
 #   l0=5mm    half of it, the same step (about 35 minutes)
 #   flux      l0 = 10 mm to 4 s, particle files every 0.05 s, then benchmarks/paddleFlux.py over
 #             [2, 4] s: how much of the paddle's velocity and flux the water takes up
+#   l0=10mm-correctedDivergence, l0=10mm-tau0.02
+#             the tutorial's spacing with the mixed source's corrected divergence, or a density
+#             feedback five times as strong (mixedTimeScale 0.02 s)
+#   l0=10mm[-correctedDivergence]-tolerance0.8e-8, ...-tolerance1.25e-8
+#             members of an ensemble: the same physics to the PPE's tolerance
 #     benchmarks/paddleFlume.sh [WORK_DIR=run/paddleFlume] [NAME...]
 set -euo pipefail
 project=$(cd "$(dirname "$0")/.." && pwd)
 work=${1:-run/paddleFlume}; shift || true
 . "$project/etc/bashrc"
 
-variant()  # NAME SED_ON_particleDict SED_ON_controlDict
+variant()  # NAME SED_ON_particleDict SED_ON_controlDict [SED_ON_mpsSchemes [SED_ON_mpsSolution]]
 {
     local dir="$work/$1"
     rm -rf "$dir"; mkdir -p "$work"; cp -r "$project/tutorials/waveFlume" "$dir"
@@ -26,6 +31,8 @@ variant()  # NAME SED_ON_particleDict SED_ON_controlDict
         "$dir/system/controlDict"
     [ -z "$2" ] || sed -i "$2" "$dir/system/particleDict"
     [ -z "$3" ] || sed -i "$3" "$dir/system/controlDict"
+    [ -z "${4:-}" ] || sed -i "$4" "$dir/system/mpsSchemes"
+    [ -z "${5:-}" ] || sed -i "$5" "$dir/system/mpsSolution"
     (cd "$dir" && ./Allrun > /dev/null) || echo "== $1: the run failed (see $dir/log.*)"
     echo "== $1"
     if [ "$1" = flux ]; then
@@ -40,6 +47,15 @@ want() { variants+=("$1"); [ ${#names[@]} -eq 0 ] || [[ " ${names[*]} " == *" $1
 names=("$@")
 want l0=10mm && variant l0=10mm "" ""
 want l0=5mm && variant l0=5mm 's/particleSpacing: 0.01 /particleSpacing: 0.005 /' ""
+corrected='s/^  source: mixed .*/&\n  divergence: corrected/'
+want l0=10mm-correctedDivergence && variant l0=10mm-correctedDivergence "" "" "$corrected"
+for tolerance in 0.8e-8 1.25e-8; do
+    member="s/^    tolerance: .*/    tolerance: $tolerance/"
+    want l0=10mm-tolerance$tolerance && variant l0=10mm-tolerance$tolerance "" "" "" "$member"
+    want l0=10mm-correctedDivergence-tolerance$tolerance \
+        && variant l0=10mm-correctedDivergence-tolerance$tolerance "" "" "$corrected" "$member"
+done
+want l0=10mm-tau0.02 && variant l0=10mm-tau0.02 "" "" 's/mixedTimeScale: 0.1 /mixedTimeScale: 0.02 /'
 want flux && variant flux "" 's/^endTime:.*/endTime: 4/; s/^writeInterval:.*/writeInterval: 0.05/'
 for n in "${names[@]}"; do
     [[ " ${variants[*]} " == *" $n "* ]] || { echo "$(basename "$0"): no variant '$n' (the names are in the script)" >&2; exit 1; }

@@ -186,18 +186,25 @@ done
 # of side D l0), the flags' hysteresis (-releaseR: a flagged particle stays flagged until n* >= R n0),
 # the conservative pair form of the gradient, p_i + p_j, in place of the corrected one (-pairSum),
 # the negative pressures kept (-negativePressureKept),
-# the shift's velocity correction (-correctVelocity)
+# the shift's velocity correction (-correctVelocity),
+# N defect corrections of the projection towards the divergence of the gradient (-defectN; -defect0
+# reports the divergence the projection leaves, and changes nothing; -pairSum-defectN with the pair
+# form, the negative adjoint of the source's divergence: towards an orthogonal projection), the mixed
+# source's corrected divergence (-correctedDivergence)
 emptyCell() { echo "s/^  beta: 0.97/  beta: 0.97\\n  dirichlet: emptyCell\\n  cellSize: $1/"; }
 correctVelocity='s/^  coefficient: 0.1 /  correctVelocity: true\n  coefficient: 0.1 /'
 for prefix in "" stillWater-; do
     a=$([ -z "$prefix" ] && echo 0.02 || echo 0)
-    for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0 -pairSum -negativePressureKept; do
+    for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0 -pairSum -negativePressureKept -defect0 -defect1 -defect2 -defect4 -pairSum-defect2 -correctedDivergence; do
         for velocity in "" -correctVelocity; do
             case $option in
                 "") edit="" ;;
                 -release*) edit="s/^  beta: 0.97/  beta: 0.97\\n  release: ${option#-release}/" ;;
                 -pairSum) edit="s/^  type: corrected .*/  type: pairSum/" ;;
                 -negativePressureKept) edit="s/clipNegativePressure: true/clipNegativePressure: false/" ;;
+                -pairSum-defect*) edit="s/^  type: corrected .*/  type: pairSum/; s/^  clipNegativePressure: true/  defectCorrections: ${option#-pairSum-defect}\\n  clipNegativePressure: true/" ;;
+                -correctedDivergence) edit="s/^  source: mixed .*/&\\n  divergence: corrected/" ;;
+                -defect*) edit="s/^  clipNegativePressure: true/  defectCorrections: ${option#-defect}\\n  clipNegativePressure: true/" ;;
                 -emptyCell) edit=$(emptyCell 1.0) ;;
                 *) edit=$(emptyCell "${option#-emptyCell}") ;;
             esac

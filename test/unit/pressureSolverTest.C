@@ -1,8 +1,12 @@
 // The Trilinos solve: every solver and preconditioner the case can choose solves an assembled PPE.
+#include "core/phaseTimers.H"
+#include "freeSurface/freeSurfaceCriterion/freeSurfaceCriterion.H"
+#include "inputErrorOf.H"
 #include "io/dictionary.H"
 #include "neighbour/neighbourList.H"
 #include "operators/laplacian/standard/standard.H"
 #include "pressure/pressureSolver.H"
+#include "pressure/projection/projection.H"
 #include "pressure/source/numberDensity/numberDensity.H"
 #include "testLattice.H"
 
@@ -10,6 +14,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <random>
 
 using namespace mps;
 
@@ -231,4 +236,70 @@ TEST(pressureSolver, rejectsANegativeReuseCount)
         pressure::pressureSolver(dictionary::parse(
             "solvers:\n  p:\n    preconditioner:\n      type: MueLu\n      reuse: {maxSteps: -1}\n", "mpsSolution")),
         inputError);
+}
+
+// defectCorrections: the Laplacian's matrix is not the divergence of the corrected gradient, so one
+// solve leaves the corrected velocities a divergence the source did not ask for (on a disordered
+// block, a good part of what it had); each correction towards -D G p + c p = b takes more of it out.
+// A source that sees no velocity, or a negative count, is an input error.
+TEST(projection, defectCorrectionsTakeOutTheDivergenceOneSolveLeaves)
+{
+    const double l0 = 0.01, dt = 1e-3;
+    const kernel::discretisation disc(l0, 2.1, 2.1, 3.1);
+    const auto project = [&](int corrections)
+    {
+        particles p = test::squareLattice(24, 18, l0);
+        std::mt19937 random(7);
+        std::uniform_real_distribution<double> jitter(-0.15 * l0, 0.15 * l0), noise(-0.02, 0.02);
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            p.position[i] += vector(jitter(random), jitter(random));
+            const vector& x = p.position[i];
+            p.velocity[i] =
+                vector(0.1 * std::sin(12.0 * x.x()) + noise(random), 0.1 * std::cos(9.0 * x.y()) + noise(random));
+        }
+        neighbourList list;
+        list.build(p.position, disc.largestRadius());
+        const dictionary schemes =
+            dictionary::parse("gradient:\n  type: corrected\nfreeSurface:\n  type: numberDensity\n  beta: 0.97\n"
+                              "pressurePoisson:\n  configuration: startOfStep\n  source: mixed\n  mixedTimeScale: 0.1\n"
+                              "  clipNegativePressure: false\n  defectCorrections: "
+                                  + std::to_string(corrections) + "\n",
+                              "system/mpsSchemes");
+        const laplacianModels::standard laplacian(schemes, disc);
+        const auto criterion = freeSurface::freeSurfaceCriterion::New(schemes.subDict("freeSurface"), l0);
+        pressure::projection projection(
+            schemes, disc, laplacian, *criterion,
+            std::make_unique<pressure::pressureSolver>(dictionary::parse(
+                "solvers:\n  p:\n    solver: CG\n    tolerance: 1e-12\n    preconditioner:\n      type: RELAXATION\n",
+                "mpsSolution")),
+            1000.0);
+        phaseTimers timers;
+        projection.apply(p, list, list, dt, 0.0, timers);
+        return projection.lastDefect();
+    };
+    const std::vector<double> report = project(0), defect = project(3);
+    ASSERT_EQ(report.size(), 1u);
+    ASSERT_EQ(defect.size(), 4u);
+    EXPECT_EQ(report[0], defect[0]);
+    for (std::size_t k = 1; k < defect.size(); ++k) EXPECT_LT(defect[k], defect[k - 1]) << "correction " << k;
+    std::cout << "divergence defect [1/s]: " << defect[0] << ", " << defect[1] << ", " << defect[2] << ", " << defect[3]
+              << "\n";
+
+    const laplacianModels::standard laplacian(dictionary::parse("", "system/mpsSchemes"), disc);
+    const auto criterion = freeSurface::freeSurfaceCriterion::New(
+        dictionary::parse("type: numberDensity\nbeta: 0.97\n", "freeSurface"), l0);
+    const auto errorOf = [&](const std::string& pressurePoisson)
+    {
+        return test::inputErrorOf(
+            [&]
+            {
+                pressure::projection(dictionary::parse("pressurePoisson:\n" + pressurePoisson, "system/mpsSchemes"),
+                                     disc, laplacian, *criterion, nullptr, 1000.0);
+            });
+    };
+    const std::string negative = errorOf("  source: mixed\n  defectCorrections: -1\n");
+    EXPECT_NE(negative.find("expected a count >= 0"), std::string::npos) << negative;
+    const std::string blind = errorOf("  defectCorrections: 1\n");
+    EXPECT_NE(blind.find("needs a source that sees the velocity"), std::string::npos) << blind;
 }

@@ -37,6 +37,12 @@ projection::projection(const dictionary& schemes, const kernel::discretisation& 
                   "or higherOrder); the number density at the start of the step holds nothing of u*");
     compressibility_ = dict.getOrDefault<double>("compressibility", 0.45e-9);
     clipNegativePressure_ = dict.getOrDefault<bool>("clipNegativePressure", true);
+    reportDefect_ = dict.found("defectCorrections");
+    defectCorrections_ = dict.getOrDefault<int>("defectCorrections", 0);
+    if (defectCorrections_ < 0) dict.fail("defectCorrections", "keyword 'defectCorrections': expected a count >= 0");
+    if (reportDefect_ && !source_->usesVelocity())
+        dict.fail("defectCorrections",
+                  "keyword 'defectCorrections': needs a source that sees the velocity (source: mixed or higherOrder)");
     if (!(compressibility_ >= 0.0 && std::isfinite(compressibility_)))
         dict.fail("compressibility", "keyword 'compressibility': expected a value >= 0 [1/Pa]");
     dict.checkUnknownKeys();
@@ -60,12 +66,15 @@ void projection::apply(particles& p, const neighbourList& nearList, const neighb
         phaseTimers::scope timer(timers, phaseTimers::assembly);
         source_->prepare(p, nearList);
     }
-    solve(p, list, dt, time, timers);
+    const poissonSystem system = solve(p, list, dt, time, timers);
+    if (reportDefect_) correctDefect(system, p, nearList, dt, time, timers);
+    if (clipNegativePressure_)
+        for (scalar& value : p.pressure) value = std::max(value, 0.0);
     phaseTimers::scope timer(timers, phaseTimers::correction);
     correct(p, nearList, dt);
 }
 
-void projection::solve(particles& p, const neighbourList& list, scalar dt, scalar time, phaseTimers& timers)
+poissonSystem projection::solve(particles& p, const neighbourList& list, scalar dt, scalar time, phaseTimers& timers)
 {
     poissonSystem system;
     {
@@ -95,7 +104,7 @@ void projection::solve(particles& p, const neighbourList& list, scalar dt, scala
     {
         // Dirichlet rows are p = 0 exactly, not to the solver's tolerance.
         const scalar value = system.dirichlet[r] ? 0.0 : x[r];
-        p.pressure[system.particleOf[r]] = clipNegativePressure_ ? std::max(value, 0.0) : value;
+        p.pressure[system.particleOf[r]] = value;
     }
 
     statistics_.iterations += result.iterations;
@@ -126,6 +135,78 @@ void projection::solve(particles& p, const neighbourList& list, scalar dt, scala
                   << " > tolerance " << solver_->tolerance() << " after " << result.iterations
                   << " iterations (raise maxIter or change the preconditioner in system/mpsSolution)\n";
     }
+    return system;
+}
+
+void projection::correctDefect(poissonSystem system, particles& p, const neighbourList& nearList, scalar dt,
+                               scalar time, phaseTimers& timers)
+{
+    // The matrix is the Laplacian model, not the divergence of the gradient model, so u* - (dt/rho)
+    // <grad p> keeps a divergence the source did not ask for, and the next step's source projects
+    // it again. Defect correction towards -D G p + c p = b (D the source's divergence, G the
+    // gradient model, c the compressibility term), with the Laplacian's matrix as its
+    // preconditioner: r = b - (-D G p + c p), and D G p = (rho/dt) (D u* - D u), u the velocity p
+    // would give; p += A^-1 r. Only fluid rows: a wall particle's velocity is prescribed.
+    const std::vector<scalar> b = system.rhs;
+    const scalar c = compressibility_ * rho_ / (dt * dt);
+    std::vector<scalar> divergenceStart, divergence;
+    std::vector<vector> gradP, u;
+    source_->velocityDivergence(p, nearList, p.velocity, divergenceStart);
+    std::vector<double> residualNorm;
+    double startSum = 0.0;
+    for (int k = 0; k <= defectCorrections_; ++k)
+    {
+        {
+            phaseTimers::scope timer(timers, phaseTimers::correction);
+            gradient_->apply(p, nearList, p.pressure, gradP);
+            u = p.velocity;
+            for (std::size_t i = 0; i < p.size(); ++i)
+                if (p.type[i] == particleType::fluid) u[i] -= dt / rho_ * gradP[i];
+            source_->velocityDivergence(p, nearList, u, divergence);
+        }
+        double sum = 0.0;
+        std::size_t rows = 0;
+        for (std::size_t r = 0; r < system.size(); ++r)
+        {
+            const std::size_t i = system.particleOf[r];
+            const bool corrected = !system.dirichlet[r] && p.type[i] == particleType::fluid;
+            system.rhs[r] =
+                corrected ? b[r] + rho_ / dt * (divergenceStart[i] - divergence[i]) - c * p.pressure[i] : 0.0;
+            if (corrected)
+            {
+                // the defect as a divergence [1/s]
+                const double d = dt / rho_ * system.rhs[r];
+                sum += d * d;
+                ++rows;
+                if (k == 0) startSum += divergenceStart[i] * divergenceStart[i];
+            }
+        }
+        residualNorm.push_back(rows > 0 ? std::sqrt(sum / rows) : 0.0);
+        if (k == 0) startSum = rows > 0 ? std::sqrt(startSum / rows) : 0.0;
+        if (k == defectCorrections_) break;
+        std::vector<scalar> x(system.size(), 0.0);
+        solveResult result;
+        try
+        {
+            result = solver_->solve(system, x);
+        }
+        catch (const std::runtime_error& e)
+        {
+            std::ostringstream os;
+            os << "the pressure solve of defect correction " << k + 1 << " failed at time " << time << ": " << e.what();
+            throw blowUp(os.str());
+        }
+        timers.add(phaseTimers::preconditioner, result.setupSeconds);
+        timers.add(phaseTimers::solve, result.solveSeconds);
+        statistics_.iterations += result.iterations;
+        if (!result.converged) ++statistics_.notConverged;
+        for (std::size_t r = 0; r < system.size(); ++r)
+            if (!system.dirichlet[r]) p.pressure[system.particleOf[r]] += x[r];
+    }
+    std::cout << "    defect correction, RMS over the fluid unknowns [1/s]: <div u*> " << startSum << "; left:";
+    for (const double norm : residualNorm) std::cout << ' ' << norm;
+    std::cout << "\n";
+    lastDefect_ = std::move(residualNorm);
 }
 
 void projection::correct(particles& p, const neighbourList& nearList, scalar dt) const

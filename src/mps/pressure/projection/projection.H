@@ -15,6 +15,13 @@ Description
         4. the correction u = u* + u', u' = -(dt/rho) <grad p> with the
            pressure-gradient model, and the positions.
 
+    The matrix is the Laplacian model's, not the divergence of the gradient
+    model, so the corrected velocities keep a divergence the source did not
+    ask for. defectCorrections N iterates towards the system whose matrix is
+    that divergence of the gradient (the source's divergence D, the gradient
+    model G), with the Laplacian's matrix as the preconditioner; it reports
+    the divergence each iterate leaves (N = 0: the report alone).
+
     The configuration says where the step is taken:
       - predicted (Koshizuka & Oka): on r* = r + dt u*, which the predictor
         has moved the particles to; then r = r* + dt u'. A gravity wave
@@ -32,6 +39,8 @@ Description
           source: numberDensity        # the source model (ppeSource) and its entries
           compressibility: 0.45e-9     # alpha [1/Pa]: alpha rho/dt^2 p added to -lap p
           clipNegativePressure: true   # negative pressures set to 0 after the solve
+          defectCorrections: 0         # given: the divergence the step leaves is reported; N > 0:
+                                       # N more solves towards -D G p + c p = b (doc/waves.md)
         gradient:
           type: minimumPressure        # the pressure-gradient model
 \*---------------------------------------------------------------------------*/
@@ -40,9 +49,11 @@ Description
 #include "core/particles.H"
 #include "kernel/discretisation.H"
 #include "pressure/linearSolver.H"
+#include "pressure/poissonSystem.H"
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace mps
 {
@@ -89,10 +100,17 @@ public:
     bool onPredictedPositions() const { return onPredictedPositions_; }
 
     const statistics& solves() const { return statistics_; }
+    //- With defectCorrections given: the RMS divergence defect over the fluid unknowns after the
+    //  first solve and after each correction of the last step [1/s]
+    const std::vector<double>& lastDefect() const { return lastDefect_; }
     const linearSolver& solver() const { return *solver_; }
 
 private:
-    void solve(particles& p, const neighbourList& list, scalar dt, scalar time, phaseTimers& timers);
+    //- Assembles and solves the PPE into p.pressure (not clipped); returns the system
+    poissonSystem solve(particles& p, const neighbourList& list, scalar dt, scalar time, phaseTimers& timers);
+    //- defectCorrections_ solves more towards the divergence of the gradient model as the matrix
+    void correctDefect(poissonSystem system, particles& p, const neighbourList& nearList, scalar dt, scalar time,
+                       phaseTimers& timers);
     void correct(particles& p, const neighbourList& nearList, scalar dt) const;
 
     kernel::discretisation disc_;
@@ -105,6 +123,11 @@ private:
     //- alpha [1/Pa]
     scalar compressibility_;
     bool clipNegativePressure_;
+    //- Solves after the first towards -D G p + c p = b (0: the Laplacian model's system alone)
+    int defectCorrections_ = 0;
+    //- defectCorrections given (0 too): the divergence each correction leaves is reported
+    bool reportDefect_ = false;
+    std::vector<double> lastDefect_;
     bool onPredictedPositions_;
     statistics statistics_;
     bool warnedEnclosedWater_ = false;

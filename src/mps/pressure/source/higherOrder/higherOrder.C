@@ -17,7 +17,13 @@ higherOrder::higherOrder(const dictionary&, const kernel::discretisation& disc)
 
 void higherOrder::prepare(const particles& p, const neighbourList& list)
 {
-    operators::numberDensityRateDivergence(p, list, p.velocity, numberDensityRadius_, n0_, divergence_);
+    velocityDivergence(p, list, p.velocity, divergence_);
+}
+
+void higherOrder::velocityDivergence(const particles& p, const neighbourList& list, const std::vector<vector>& u,
+                                     std::vector<scalar>& result) const
+{
+    operators::numberDensityRateDivergence(p, list, u, numberDensityRadius_, n0_, result);
 }
 
 } // namespace mps::ppeSources

@@ -35,6 +35,8 @@ public:
 
     bool usesVelocity() const override { return true; }
     void prepare(const particles& p, const neighbourList& list) override;
+    void velocityDivergence(const particles& p, const neighbourList& list, const std::vector<vector>& u,
+                            std::vector<scalar>& result) const override;
     scalar value(const particles& p, std::size_t i, scalar rho, scalar dt) const override
     {
         const scalar e = densityError(p, i);

@@ -38,10 +38,16 @@ mixed::mixed(const dictionary& dict, const kernel::discretisation& disc)
 
 void mixed::prepare(const particles& p, const neighbourList& list)
 {
+    velocityDivergence(p, list, p.velocity, divergence_);
+}
+
+void mixed::velocityDivergence(const particles& p, const neighbourList& list, const std::vector<vector>& u,
+                               std::vector<scalar>& result) const
+{
     if (correctedDivergence_)
-        operators::correctedDivergence(p, list, p.velocity, gradientRadius_, gradientN0_, conditionLimit, divergence_);
+        operators::correctedDivergence(p, list, u, gradientRadius_, gradientN0_, conditionLimit, result);
     else
-        operators::divergence(p, list, p.velocity, gradientRadius_, gradientN0_, divergence_);
+        operators::divergence(p, list, u, gradientRadius_, gradientN0_, result);
 }
 
 } // namespace mps::ppeSources

@@ -25,6 +25,7 @@ Description
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace mps
 {
@@ -58,6 +59,12 @@ public:
     //- Does the source see u* (a velocity divergence)? Only such a source can drive a pressure
     //  step on the start-of-step positions, where n* holds nothing of u*.
     virtual bool usesVelocity() const { return false; }
+
+    //- The velocity divergence this source is built on, of the velocities u [1/s] (the
+    //  projection's defect correction measures with it what the corrected velocities leave);
+    //  only a source that usesVelocity() has one
+    virtual void velocityDivergence(const particles& p, const neighbourList& list, const std::vector<vector>& u,
+                                    std::vector<scalar>& result) const;
 
 protected:
     //- (n*_i - n0) / n0
