@@ -5,14 +5,16 @@
 # height over [5, 8] s against the target H = 0.04 m (build/test/waveHeight, what the validation
 # tests assert), per member and as mean +- standard deviation. Two members run at a time, one core
 # each (OMP_NUM_THREADS=1 unless set; doc/waves.md).
-#     benchmarks/flumeEnsemble.sh [WORK_DIR=run/flumeEnsemble] [MEMBERS=3] [FIRST_MEMBER=0]
-# A member takes about 11 minutes on one core. FIRST_MEMBER skips the members before it (their
+#     benchmarks/flumeEnsemble.sh [WORK_DIR=run/flumeEnsemble] [MEMBERS=3] [FIRST_MEMBER=0] [SED]
+# SED, if given, edits each member's system/mpsSchemes (another scheme on the same flume; e.g.
+# 's/^  source: mixed .*/&\n  divergence: corrected/'). A member takes about 11 minutes on one core. FIRST_MEMBER skips the members before it (their
 # cases are kept in WORK_DIR and read again).
 set -euo pipefail
 project=$(cd "$(dirname "$0")/.." && pwd)
 work=${1:-run/flumeEnsemble}
 members=${2:-3}
 first=${3:-0}
+schemeEdit=${4:-}
 . "$project/etc/bashrc"
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
 tolerances=(1e-8 0.8e-8 1.25e-8 0.64e-8 1.5625e-8)
@@ -27,6 +29,7 @@ member()  # INDEX: a fresh copy of the tutorial with the member's tolerance, run
     cp -r "$project/tutorials/waveFlume" "$dir"
     (cd "$dir" && ./Allclean > /dev/null)   # not the results of a run in the tutorial itself
     sed -i "s/^    tolerance: .*/    tolerance: ${tolerances[$1]}/" "$dir/system/mpsSolution"
+    [ -z "$schemeEdit" ] || sed -i "$schemeEdit" "$dir/system/mpsSchemes"
     (cd "$dir" && ./Allrun > /dev/null 2>&1) || echo "flumeEnsemble: member $1 failed ($dir/log.*)"
 }
 

@@ -5,12 +5,14 @@
 # target H = 0.04 m, and the reflection. Variants:
 #   l0=10mm   the tutorial's spacing (about 6 minutes on one core)
 #   l0=5mm    half of it, the same step (about 35 minutes)
-#   flux      l0 = 10 mm to 4 s, particle files every 0.05 s, then benchmarks/paddleFlux.py over
+#   flux[-standardDivergence]
+#             l0 = 10 mm to 4 s, particle files every 0.05 s, then benchmarks/paddleFlux.py over
 #             [2, 4] s: how much of the paddle's velocity and flux the water takes up
-#   l0=10mm-correctedDivergence, l0=10mm-tau0.02
-#             the tutorial's spacing with the mixed source's corrected divergence, or a density
-#             feedback five times as strong (mixedTimeScale 0.02 s)
-#   l0=10mm[-correctedDivergence]-tolerance0.8e-8, ...-tolerance1.25e-8
+#   l0=10mm-standardDivergence, l0=10mm-tau0.02
+#             the tutorial's spacing with the mixed source's MPS divergence in place of the
+#             corrected one (the tutorial until session 15), or a density feedback five times as
+#             strong (mixedTimeScale 0.02 s)
+#   l0=10mm[-standardDivergence]-tolerance0.8e-8, ...-tolerance1.25e-8
 #             members of an ensemble: the same physics to the PPE's tolerance
 #     benchmarks/paddleFlume.sh [WORK_DIR=run/paddleFlume] [NAME...]
 set -euo pipefail
@@ -35,7 +37,7 @@ variant()  # NAME SED_ON_particleDict SED_ON_controlDict [SED_ON_mpsSchemes [SED
     [ -z "${5:-}" ] || sed -i "$5" "$dir/system/mpsSolution"
     (cd "$dir" && ./Allrun > /dev/null) || echo "== $1: the run failed (see $dir/log.*)"
     echo "== $1"
-    if [ "$1" = flux ]; then
+    if [[ "$1" == flux* ]]; then
         /usr/bin/python3 "$project/benchmarks/paddleFlux.py" "$dir" 2 4
     else
         /usr/bin/python3 "$project/benchmarks/incidentWave.py" "$dir" 4 7 1.4
@@ -47,16 +49,17 @@ want() { variants+=("$1"); [ ${#names[@]} -eq 0 ] || [[ " ${names[*]} " == *" $1
 names=("$@")
 want l0=10mm && variant l0=10mm "" ""
 want l0=5mm && variant l0=5mm 's/particleSpacing: 0.01 /particleSpacing: 0.005 /' ""
-corrected='s/^  source: mixed .*/&\n  divergence: corrected/'
-want l0=10mm-correctedDivergence && variant l0=10mm-correctedDivergence "" "" "$corrected"
+standard='s/^  divergence: corrected .*/  divergence: standard/'
+want l0=10mm-standardDivergence && variant l0=10mm-standardDivergence "" "" "$standard"
 for tolerance in 0.8e-8 1.25e-8; do
     member="s/^    tolerance: .*/    tolerance: $tolerance/"
     want l0=10mm-tolerance$tolerance && variant l0=10mm-tolerance$tolerance "" "" "" "$member"
-    want l0=10mm-correctedDivergence-tolerance$tolerance \
-        && variant l0=10mm-correctedDivergence-tolerance$tolerance "" "" "$corrected" "$member"
+    want l0=10mm-standardDivergence-tolerance$tolerance \
+        && variant l0=10mm-standardDivergence-tolerance$tolerance "" "" "$standard" "$member"
 done
 want l0=10mm-tau0.02 && variant l0=10mm-tau0.02 "" "" 's/mixedTimeScale: 0.1 /mixedTimeScale: 0.02 /'
 want flux && variant flux "" 's/^endTime:.*/endTime: 4/; s/^writeInterval:.*/writeInterval: 0.05/'
+want flux-standardDivergence && variant flux-standardDivergence "" 's/^endTime:.*/endTime: 4/; s/^writeInterval:.*/writeInterval: 0.05/' "$standard"
 for n in "${names[@]}"; do
     [[ " ${variants[*]} " == *" $n "* ]] || { echo "$(basename "$0"): no variant '$n' (the names are in the script)" >&2; exit 1; }
 done

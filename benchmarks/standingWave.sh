@@ -190,12 +190,13 @@ done
 # N defect corrections of the projection towards the divergence of the gradient (-defectN; -defect0
 # reports the divergence the projection leaves, and changes nothing; -pairSum-defectN with the pair
 # form, the negative adjoint of the source's divergence: towards an orthogonal projection), the mixed
-# source's corrected divergence (-correctedDivergence)
+# source's MPS divergence in place of the corrected one (-standardDivergence: the tutorial until
+# session 15)
 emptyCell() { echo "s/^  beta: 0.97/  beta: 0.97\\n  dirichlet: emptyCell\\n  cellSize: $1/"; }
 correctVelocity='s/^  coefficient: 0.1 /  correctVelocity: true\n  coefficient: 0.1 /'
 for prefix in "" stillWater-; do
     a=$([ -z "$prefix" ] && echo 0.02 || echo 0)
-    for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0 -pairSum -negativePressureKept -defect0 -defect1 -defect2 -defect4 -pairSum-defect2 -correctedDivergence; do
+    for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0 -pairSum -negativePressureKept -defect0 -defect1 -defect2 -defect4 -pairSum-defect2 -standardDivergence; do
         for velocity in "" -correctVelocity; do
             case $option in
                 "") edit="" ;;
@@ -203,7 +204,7 @@ for prefix in "" stillWater-; do
                 -pairSum) edit="s/^  type: corrected .*/  type: pairSum/" ;;
                 -negativePressureKept) edit="s/clipNegativePressure: true/clipNegativePressure: false/" ;;
                 -pairSum-defect*) edit="s/^  type: corrected .*/  type: pairSum/; s/^  clipNegativePressure: true/  defectCorrections: ${option#-pairSum-defect}\\n  clipNegativePressure: true/" ;;
-                -correctedDivergence) edit="s/^  source: mixed .*/&\\n  divergence: corrected/" ;;
+                -standardDivergence) edit="s/^  divergence: corrected .*/  divergence: standard/" ;;
                 -defect*) edit="s/^  clipNegativePressure: true/  defectCorrections: ${option#-defect}\\n  clipNegativePressure: true/" ;;
                 -emptyCell) edit=$(emptyCell 1.0) ;;
                 *) edit=$(emptyCell "${option#-emptyCell}") ;;
@@ -223,10 +224,19 @@ for prefix in "" stillWater-; do
 done
 # The same physics to the solver's tolerance: how far one run's loss a period is from another's
 # (the PPE tolerances of benchmarks/flumeEnsemble.sh's members)
-for tolerance in 0.8e-8 1.25e-8; do
-    want waveFlumeTutorial-tolerance$tolerance && variant waveFlumeTutorial-tolerance$tolerance 0.02 "" "" "s/^    tolerance: .*/    tolerance: $tolerance/"
-    for dt in 5e-4 2.5e-4; do
-        want waveFlumeTutorial-maxDeltaT$dt-tolerance$tolerance && variant waveFlumeTutorial-maxDeltaT$dt-tolerance$tolerance 0.02 "" "s/^maxDeltaT:.*/maxDeltaT: $dt/" "s/^    tolerance: .*/    tolerance: $tolerance/"
+# (and of the tutorial's scheme with the MPS divergence in the mixed source, as until session 15)
+for scheme in "" -standardDivergence; do
+    edit=$([ -z "$scheme" ] || echo "s/^  divergence: corrected .*/  divergence: standard/")
+    for prefix in "" stillWater-; do
+        a=$([ -z "$prefix" ] && echo 0.02 || echo 0)
+        for tolerance in 0.8e-8 1.25e-8; do
+            name=${prefix}waveFlumeTutorial$scheme
+            member="s/^    tolerance: .*/    tolerance: $tolerance/"
+            want $name-tolerance$tolerance && variant $name-tolerance$tolerance $a "$edit" "" "$member"
+            for dt in 5e-4 2.5e-4; do
+                want $name-maxDeltaT$dt-tolerance$tolerance && variant $name-maxDeltaT$dt-tolerance$tolerance $a "$edit" "s/^maxDeltaT:.*/maxDeltaT: $dt/" "$member"
+            done
+        done
     done
 done
 for n in "${names[@]}"; do
