@@ -6,9 +6,10 @@
 # tests assert), per member and as mean +- standard deviation. Two members run at a time, one core
 # each (OMP_NUM_THREADS=1 unless set; doc/waves.md).
 #     benchmarks/flumeEnsemble.sh [WORK_DIR=run/flumeEnsemble] [MEMBERS=3] [FIRST_MEMBER=0] [SED]
-# SED, if given, edits each member's system/mpsSchemes (another scheme on the same flume; e.g.
-# 's/^  source: mixed .*/&\n  divergence: corrected/'). A member takes about 11 minutes on one core. FIRST_MEMBER skips the members before it (their
-# cases are kept in WORK_DIR and read again).
+# SED, if given, edits each member's system/mpsSchemes: another scheme on the same flume, e.g.
+# 's/^  divergence: corrected .*/  divergence: standard/' (the tutorial until session 15).
+# A member takes about 11 minutes on one core. FIRST_MEMBER skips the members before it (their
+# cases are kept in WORK_DIR and read again, whatever SED they were run with).
 set -euo pipefail
 project=$(cd "$(dirname "$0")/.." && pwd)
 work=${1:-run/flumeEnsemble}

@@ -58,8 +58,9 @@ for tolerance in 0.8e-8 1.25e-8; do
         && variant l0=10mm-standardDivergence-tolerance$tolerance "" "" "$standard" "$member"
 done
 want l0=10mm-tau0.02 && variant l0=10mm-tau0.02 "" "" 's/mixedTimeScale: 0.1 /mixedTimeScale: 0.02 /'
-want flux && variant flux "" 's/^endTime:.*/endTime: 4/; s/^writeInterval:.*/writeInterval: 0.05/'
-want flux-standardDivergence && variant flux-standardDivergence "" 's/^endTime:.*/endTime: 4/; s/^writeInterval:.*/writeInterval: 0.05/' "$standard"
+flux='s/^endTime:.*/endTime: 4/; s/^writeInterval:.*/writeInterval: 0.05/'
+want flux && variant flux "" "$flux"
+want flux-standardDivergence && variant flux-standardDivergence "" "$flux" "$standard"
 for n in "${names[@]}"; do
     [[ " ${variants[*]} " == *" $n "* ]] || { echo "$(basename "$0"): no variant '$n' (the names are in the script)" >&2; exit 1; }
 done

@@ -193,6 +193,7 @@ done
 # source's MPS divergence in place of the corrected one (-standardDivergence: the tutorial until
 # session 15)
 emptyCell() { echo "s/^  beta: 0.97/  beta: 0.97\\n  dirichlet: emptyCell\\n  cellSize: $1/"; }
+standardDivergence='s/^  divergence: corrected .*/  divergence: standard/'
 correctVelocity='s/^  coefficient: 0.1 /  correctVelocity: true\n  coefficient: 0.1 /'
 for prefix in "" stillWater-; do
     a=$([ -z "$prefix" ] && echo 0.02 || echo 0)
@@ -204,7 +205,7 @@ for prefix in "" stillWater-; do
                 -pairSum) edit="s/^  type: corrected .*/  type: pairSum/" ;;
                 -negativePressureKept) edit="s/clipNegativePressure: true/clipNegativePressure: false/" ;;
                 -pairSum-defect*) edit="s/^  type: corrected .*/  type: pairSum/; s/^  clipNegativePressure: true/  defectCorrections: ${option#-pairSum-defect}\\n  clipNegativePressure: true/" ;;
-                -standardDivergence) edit="s/^  divergence: corrected .*/  divergence: standard/" ;;
+                -standardDivergence) edit=$standardDivergence ;;
                 -defect*) edit="s/^  clipNegativePressure: true/  defectCorrections: ${option#-defect}\\n  clipNegativePressure: true/" ;;
                 -emptyCell) edit=$(emptyCell 1.0) ;;
                 *) edit=$(emptyCell "${option#-emptyCell}") ;;
@@ -226,7 +227,7 @@ done
 # (the PPE tolerances of benchmarks/flumeEnsemble.sh's members)
 # (and of the tutorial's scheme with the MPS divergence in the mixed source, as until session 15)
 for scheme in "" -standardDivergence; do
-    edit=$([ -z "$scheme" ] || echo "s/^  divergence: corrected .*/  divergence: standard/")
+    edit=$([ -z "$scheme" ] || echo "$standardDivergence")
     for prefix in "" stillWater-; do
         a=$([ -z "$prefix" ] && echo 0.02 || echo 0)
         for tolerance in 0.8e-8 1.25e-8; do

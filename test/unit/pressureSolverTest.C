@@ -240,13 +240,19 @@ TEST(pressureSolver, rejectsANegativeReuseCount)
 
 // defectCorrections: the Laplacian's matrix is not the divergence of the corrected gradient, so one
 // solve leaves the corrected velocities a divergence the source did not ask for (on a disordered
-// block, a good part of what it had); each correction towards -D G p + c p = b takes more of it out.
-// A source that sees no velocity, or a negative count, is an input error.
+// block, more than a third of <div u*>); each correction towards -D G p + c p = b takes more of it
+// out. defectCorrections: 0 reports and changes nothing. A source that sees no velocity, or a
+// negative count, is an input error.
 TEST(projection, defectCorrectionsTakeOutTheDivergenceOneSolveLeaves)
 {
     const double l0 = 0.01, dt = 1e-3;
     const kernel::discretisation disc(l0, 2.1, 2.1, 3.1);
-    const auto project = [&](int corrections)
+    struct projected
+    {
+        pressure::projection::defectReport defect;
+        particles p;
+    };
+    const auto project = [&](const std::string& corrections)
     {
         particles p = test::squareLattice(24, 18, l0);
         std::mt19937 random(7);
@@ -263,8 +269,8 @@ TEST(projection, defectCorrectionsTakeOutTheDivergenceOneSolveLeaves)
         const dictionary schemes =
             dictionary::parse("gradient:\n  type: corrected\nfreeSurface:\n  type: numberDensity\n  beta: 0.97\n"
                               "pressurePoisson:\n  configuration: startOfStep\n  source: mixed\n  mixedTimeScale: 0.1\n"
-                              "  clipNegativePressure: false\n  defectCorrections: "
-                                  + std::to_string(corrections) + "\n",
+                              "  clipNegativePressure: false\n"
+                                  + corrections,
                               "system/mpsSchemes");
         const laplacianModels::standard laplacian(schemes, disc);
         const auto criterion = freeSurface::freeSurfaceCriterion::New(schemes.subDict("freeSurface"), l0);
@@ -276,15 +282,22 @@ TEST(projection, defectCorrectionsTakeOutTheDivergenceOneSolveLeaves)
             1000.0);
         phaseTimers timers;
         projection.apply(p, list, list, dt, 0.0, timers);
-        return projection.lastDefect();
+        return projected{projection.lastDefect(), std::move(p)};
     };
-    const std::vector<double> report = project(0), defect = project(3);
-    ASSERT_EQ(report.size(), 1u);
+    const projected plain = project(""), report = project("  defectCorrections: 0\n"),
+                    corrected = project("  defectCorrections: 3\n");
+    EXPECT_TRUE(plain.defect.left.empty());
+    EXPECT_EQ(report.p.velocity, plain.p.velocity);
+    EXPECT_EQ(report.p.position, plain.p.position);
+    EXPECT_EQ(report.p.pressure, plain.p.pressure);
+    ASSERT_EQ(report.defect.left.size(), 1u);
+    const auto& defect = corrected.defect.left;
     ASSERT_EQ(defect.size(), 4u);
-    EXPECT_EQ(report[0], defect[0]);
+    EXPECT_EQ(report.defect.left[0], defect[0]);
+    EXPECT_GT(defect[0], 0.35 * corrected.defect.start);
     for (std::size_t k = 1; k < defect.size(); ++k) EXPECT_LT(defect[k], defect[k - 1]) << "correction " << k;
-    std::cout << "divergence defect [1/s]: " << defect[0] << ", " << defect[1] << ", " << defect[2] << ", " << defect[3]
-              << "\n";
+    std::cout << "<div u*> " << corrected.defect.start << " 1/s; divergence defect [1/s]: " << defect[0] << ", "
+              << defect[1] << ", " << defect[2] << ", " << defect[3] << "\n";
 
     const laplacianModels::standard laplacian(dictionary::parse("", "system/mpsSchemes"), disc);
     const auto criterion = freeSurface::freeSurfaceCriterion::New(

@@ -66,8 +66,8 @@ void projection::apply(particles& p, const neighbourList& nearList, const neighb
         phaseTimers::scope timer(timers, phaseTimers::assembly);
         source_->prepare(p, nearList);
     }
-    const poissonSystem system = solve(p, list, dt, time, timers);
-    if (reportDefect_) correctDefect(system, p, nearList, dt, time, timers);
+    poissonSystem system = solve(p, list, dt, time, timers);
+    if (reportDefect_) correctDefect(std::move(system), p, nearList, dt, time, timers);
     if (clipNegativePressure_)
         for (scalar& value : p.pressure) value = std::max(value, 0.0);
     phaseTimers::scope timer(timers, phaseTimers::correction);
@@ -85,19 +85,9 @@ poissonSystem projection::solve(particles& p, const neighbourList& list, scalar 
     // Warm start from the previous pressure.
     std::vector<scalar> x(system.size());
     for (std::size_t r = 0; r < system.size(); ++r) x[r] = system.dirichlet[r] ? 0.0 : p.pressure[system.particleOf[r]];
-    solveResult result;
-    try
-    {
-        result = solver_->solve(system, x);
-    }
-    catch (const std::runtime_error& e)
-    {
-        std::ostringstream os;
-        os << "the pressure solve failed at time " << time << " (" << system.unknowns() << " unknowns): " << e.what();
-        throw blowUp(os.str());
-    }
-    timers.add(phaseTimers::preconditioner, result.setupSeconds);
-    timers.add(phaseTimers::solve, result.solveSeconds);
+    solveSystem(system, x, "p", time);
+    timers.add(phaseTimers::preconditioner, lastSolve_.setupSeconds);
+    timers.add(phaseTimers::solve, lastSolve_.solveSeconds);
 
     std::fill(p.pressure.begin(), p.pressure.end(), 0.0);
     for (std::size_t r = 0; r < system.size(); ++r)
@@ -107,13 +97,6 @@ poissonSystem projection::solve(particles& p, const neighbourList& list, scalar 
         p.pressure[system.particleOf[r]] = value;
     }
 
-    statistics_.iterations += result.iterations;
-    statistics_.maxIterations = std::max(statistics_.maxIterations, result.iterations);
-    std::cout << "Belos " << solver_->description() << ":  Solving for p, Initial residual = " << result.initialResidual
-              << ", Final residual = " << result.finalResidual << ", No Iterations " << result.iterations;
-    if (result.preconditionerAge > 0) std::cout << " (preconditioner of " << result.preconditionerAge << " steps ago)";
-    if (result.preconditionerRebuilt) std::cout << " (kept preconditioner failed; built a new one)";
-    std::cout << "\n";
     if (system.referencedClusters > 0)
     {
         std::cout << "    " << system.referencedClusters
@@ -128,6 +111,31 @@ poissonSystem projection::solve(particles& p, const neighbourList& list, scalar 
             warnedEnclosedWater_ = true;
         }
     }
+    return system;
+}
+
+void projection::solveSystem(const poissonSystem& system, std::vector<scalar>& x, const std::string& what, scalar time)
+{
+    try
+    {
+        lastSolve_ = solver_->solve(system, x);
+    }
+    catch (const std::runtime_error& e)
+    {
+        std::ostringstream os;
+        os << "the pressure solve (" << what << ") failed at time " << time << " (" << system.unknowns()
+           << " unknowns): " << e.what();
+        throw blowUp(os.str());
+    }
+    const solveResult& result = lastSolve_;
+    statistics_.iterations += result.iterations;
+    statistics_.maxIterations = std::max(statistics_.maxIterations, result.iterations);
+    std::cout << "Belos " << solver_->description() << ":  Solving for " << what
+              << ", Initial residual = " << result.initialResidual << ", Final residual = " << result.finalResidual
+              << ", No Iterations " << result.iterations;
+    if (result.preconditionerAge > 0) std::cout << " (preconditioner of " << result.preconditionerAge << " steps ago)";
+    if (result.preconditionerRebuilt) std::cout << " (kept preconditioner failed; built a new one)";
+    std::cout << "\n";
     if (!result.converged)
     {
         ++statistics_.notConverged;
@@ -135,7 +143,15 @@ poissonSystem projection::solve(particles& p, const neighbourList& list, scalar 
                   << " > tolerance " << solver_->tolerance() << " after " << result.iterations
                   << " iterations (raise maxIter or change the preconditioner in system/mpsSolution)\n";
     }
-    return system;
+}
+
+void projection::velocityChange(const particles& p, const neighbourList& nearList, scalar dt,
+                                std::vector<vector>& du) const
+{
+    gradient_->apply(p, nearList, p.pressure, du);
+    const scalar factor = -dt / rho_;
+    forEachParticle(p.size(), [&](std::size_t i)
+                    { du[i] = p.type[i] == particleType::fluid ? vector(factor * du[i]) : vector::Zero(); });
 }
 
 void projection::correctDefect(poissonSystem system, particles& p, const neighbourList& nearList, scalar dt,
@@ -150,18 +166,17 @@ void projection::correctDefect(poissonSystem system, particles& p, const neighbo
     const std::vector<scalar> b = system.rhs;
     const scalar c = compressibility_ * rho_ / (dt * dt);
     std::vector<scalar> divergenceStart, divergence;
-    std::vector<vector> gradP, u;
+    std::vector<vector> du, u;
     source_->velocityDivergence(p, nearList, p.velocity, divergenceStart);
-    std::vector<double> residualNorm;
+    defectReport report;
     double startSum = 0.0;
     for (int k = 0; k <= defectCorrections_; ++k)
     {
         {
             phaseTimers::scope timer(timers, phaseTimers::correction);
-            gradient_->apply(p, nearList, p.pressure, gradP);
+            velocityChange(p, nearList, dt, du);
             u = p.velocity;
-            for (std::size_t i = 0; i < p.size(); ++i)
-                if (p.type[i] == particleType::fluid) u[i] -= dt / rho_ * gradP[i];
+            for (std::size_t i = 0; i < p.size(); ++i) u[i] += du[i];
             source_->velocityDivergence(p, nearList, u, divergence);
         }
         double sum = 0.0;
@@ -181,48 +196,36 @@ void projection::correctDefect(poissonSystem system, particles& p, const neighbo
                 if (k == 0) startSum += divergenceStart[i] * divergenceStart[i];
             }
         }
-        residualNorm.push_back(rows > 0 ? std::sqrt(sum / rows) : 0.0);
-        if (k == 0) startSum = rows > 0 ? std::sqrt(startSum / rows) : 0.0;
+        report.left.push_back(rows > 0 ? std::sqrt(sum / rows) : 0.0);
+        if (k == 0) report.start = rows > 0 ? std::sqrt(startSum / rows) : 0.0;
         if (k == defectCorrections_) break;
+        // The correction solves count in the run's PPE iterations, and age a kept preconditioner.
         std::vector<scalar> x(system.size(), 0.0);
-        solveResult result;
-        try
-        {
-            result = solver_->solve(system, x);
-        }
-        catch (const std::runtime_error& e)
-        {
-            std::ostringstream os;
-            os << "the pressure solve of defect correction " << k + 1 << " failed at time " << time << ": " << e.what();
-            throw blowUp(os.str());
-        }
-        timers.add(phaseTimers::preconditioner, result.setupSeconds);
-        timers.add(phaseTimers::solve, result.solveSeconds);
-        statistics_.iterations += result.iterations;
-        if (!result.converged) ++statistics_.notConverged;
+        solveSystem(system, x, "p (defect correction " + std::to_string(k + 1) + ")", time);
+        timers.add(phaseTimers::preconditioner, lastSolve_.setupSeconds);
+        timers.add(phaseTimers::solve, lastSolve_.solveSeconds);
         for (std::size_t r = 0; r < system.size(); ++r)
             if (!system.dirichlet[r]) p.pressure[system.particleOf[r]] += x[r];
     }
-    std::cout << "    defect correction, RMS over the fluid unknowns [1/s]: <div u*> " << startSum << "; left:";
-    for (const double norm : residualNorm) std::cout << ' ' << norm;
+    // Before the clipping of negative pressures, which the step applies after this.
+    std::cout << "    defect correction, RMS over the fluid unknowns [1/s]: <div u*> " << report.start << "; left:";
+    for (const double norm : report.left) std::cout << ' ' << norm;
     std::cout << "\n";
-    lastDefect_ = std::move(residualNorm);
+    lastDefect_ = std::move(report);
 }
 
 void projection::correct(particles& p, const neighbourList& nearList, scalar dt) const
 {
     // u' = -(dt/rho) <grad p>,  u = u* + u';  r = r* + dt u' = r^n + dt u, or r = r^n + dt u
-    std::vector<vector> gradP;
-    gradient_->apply(p, nearList, p.pressure, gradP);
-    const scalar factor = -dt / rho_;
+    std::vector<vector> du;
+    velocityChange(p, nearList, dt, du);
     const bool onPredicted = onPredictedPositions_;
     forEachParticle(p.size(),
                     [&](std::size_t i)
                     {
                         if (p.type[i] != particleType::fluid) return;
-                        const vector du = factor * gradP[i];
-                        p.velocity[i] += du;
-                        p.position[i] += dt * (onPredicted ? du : p.velocity[i]);
+                        p.velocity[i] += du[i];
+                        p.position[i] += dt * (onPredicted ? du[i] : p.velocity[i]);
                     });
 }
 

@@ -100,14 +100,25 @@ public:
     bool onPredictedPositions() const { return onPredictedPositions_; }
 
     const statistics& solves() const { return statistics_; }
-    //- With defectCorrections given: the RMS divergence defect over the fluid unknowns after the
-    //  first solve and after each correction of the last step [1/s]
-    const std::vector<double>& lastDefect() const { return lastDefect_; }
+    //- With defectCorrections given, of the last step, RMS over the fluid unknowns [1/s]: <div u*>,
+    //  and the divergence defect after the first solve and after each correction (before the
+    //  clipping of negative pressures)
+    struct defectReport
+    {
+        double start = 0.0;
+        std::vector<double> left;
+    };
+    const defectReport& lastDefect() const { return lastDefect_; }
     const linearSolver& solver() const { return *solver_; }
 
 private:
     //- Assembles and solves the PPE into p.pressure (not clipped); returns the system
     poissonSystem solve(particles& p, const neighbourList& list, scalar dt, scalar time, phaseTimers& timers);
+    //- One solve of system from x, into x and lastSolve_: its log line ("Solving for WHAT") and
+    //  statistics; throws blowUp when it breaks down
+    void solveSystem(const poissonSystem& system, std::vector<scalar>& x, const std::string& what, scalar time);
+    //- du = -(dt/rho) <grad p> of the fluid particles, 0 of the others
+    void velocityChange(const particles& p, const neighbourList& nearList, scalar dt, std::vector<vector>& du) const;
     //- defectCorrections_ solves more towards the divergence of the gradient model as the matrix
     void correctDefect(poissonSystem system, particles& p, const neighbourList& nearList, scalar dt, scalar time,
                        phaseTimers& timers);
@@ -127,7 +138,9 @@ private:
     int defectCorrections_ = 0;
     //- defectCorrections given (0 too): the divergence each correction leaves is reported
     bool reportDefect_ = false;
-    std::vector<double> lastDefect_;
+    defectReport lastDefect_;
+    //- The last solve's result
+    solveResult lastSolve_;
     bool onPredictedPositions_;
     statistics statistics_;
     bool warnedEnclosedWater_ = false;
