@@ -194,6 +194,7 @@ done
 # session 15)
 emptyCell() { echo "s/^  beta: 0.97/  beta: 0.97\\n  dirichlet: emptyCell\\n  cellSize: $1/"; }
 standardDivergence='s/^  divergence: corrected .*/  divergence: standard/'
+defect() { echo "s/^  clipNegativePressure: true/  defectCorrections: $1\\n  clipNegativePressure: true/"; }
 correctVelocity='s/^  coefficient: 0.1 /  correctVelocity: true\n  coefficient: 0.1 /'
 for prefix in "" stillWater-; do
     a=$([ -z "$prefix" ] && echo 0.02 || echo 0)
@@ -204,9 +205,9 @@ for prefix in "" stillWater-; do
                 -release*) edit="s/^  beta: 0.97/  beta: 0.97\\n  release: ${option#-release}/" ;;
                 -pairSum) edit="s/^  type: corrected .*/  type: pairSum/" ;;
                 -negativePressureKept) edit="s/clipNegativePressure: true/clipNegativePressure: false/" ;;
-                -pairSum-defect*) edit="s/^  type: corrected .*/  type: pairSum/; s/^  clipNegativePressure: true/  defectCorrections: ${option#-pairSum-defect}\\n  clipNegativePressure: true/" ;;
+                -pairSum-defect*) edit="s/^  type: corrected .*/  type: pairSum/; $(defect "${option#-pairSum-defect}")" ;;
                 -standardDivergence) edit=$standardDivergence ;;
-                -defect*) edit="s/^  clipNegativePressure: true/  defectCorrections: ${option#-defect}\\n  clipNegativePressure: true/" ;;
+                -defect*) edit=$(defect "${option#-defect}") ;;
                 -emptyCell) edit=$(emptyCell 1.0) ;;
                 *) edit=$(emptyCell "${option#-emptyCell}") ;;
             esac

@@ -85,9 +85,7 @@ poissonSystem projection::solve(particles& p, const neighbourList& list, scalar 
     // Warm start from the previous pressure.
     std::vector<scalar> x(system.size());
     for (std::size_t r = 0; r < system.size(); ++r) x[r] = system.dirichlet[r] ? 0.0 : p.pressure[system.particleOf[r]];
-    solveSystem(system, x, "p", time);
-    timers.add(phaseTimers::preconditioner, lastSolve_.setupSeconds);
-    timers.add(phaseTimers::solve, lastSolve_.solveSeconds);
+    solveSystem(system, x, "p", time, timers);
 
     std::fill(p.pressure.begin(), p.pressure.end(), 0.0);
     for (std::size_t r = 0; r < system.size(); ++r)
@@ -114,7 +112,8 @@ poissonSystem projection::solve(particles& p, const neighbourList& list, scalar 
     return system;
 }
 
-void projection::solveSystem(const poissonSystem& system, std::vector<scalar>& x, const std::string& what, scalar time)
+void projection::solveSystem(const poissonSystem& system, std::vector<scalar>& x, const std::string& what, scalar time,
+                             phaseTimers& timers)
 {
     try
     {
@@ -128,6 +127,8 @@ void projection::solveSystem(const poissonSystem& system, std::vector<scalar>& x
         throw blowUp(os.str());
     }
     const solveResult& result = lastSolve_;
+    timers.add(phaseTimers::preconditioner, result.setupSeconds);
+    timers.add(phaseTimers::solve, result.solveSeconds);
     statistics_.iterations += result.iterations;
     statistics_.maxIterations = std::max(statistics_.maxIterations, result.iterations);
     std::cout << "Belos " << solver_->description() << ":  Solving for " << what
@@ -168,8 +169,25 @@ void projection::correctDefect(poissonSystem system, particles& p, const neighbo
     std::vector<scalar> divergenceStart, divergence;
     std::vector<vector> du, u;
     source_->velocityDivergence(p, nearList, p.velocity, divergenceStart);
+    // The rows whose defect is corrected and measured: fluid unknowns
+    auto corrected = [&](std::size_t r)
+    { return !system.dirichlet[r] && p.type[system.particleOf[r]] == particleType::fluid; };
+    // RMS of f(r, i) over those rows
+    auto rms = [&](auto f)
+    {
+        double sum = 0.0;
+        std::size_t rows = 0;
+        for (std::size_t r = 0; r < system.size(); ++r)
+        {
+            if (!corrected(r)) continue;
+            const double value = f(r, static_cast<std::size_t>(system.particleOf[r]));
+            sum += value * value;
+            ++rows;
+        }
+        return rows > 0 ? std::sqrt(sum / static_cast<double>(rows)) : 0.0;
+    };
     defectReport report;
-    double startSum = 0.0;
+    report.start = rms([&](std::size_t, std::size_t i) { return divergenceStart[i]; });
     for (int k = 0; k <= defectCorrections_; ++k)
     {
         {
@@ -179,31 +197,18 @@ void projection::correctDefect(poissonSystem system, particles& p, const neighbo
             for (std::size_t i = 0; i < p.size(); ++i) u[i] += du[i];
             source_->velocityDivergence(p, nearList, u, divergence);
         }
-        double sum = 0.0;
-        std::size_t rows = 0;
         for (std::size_t r = 0; r < system.size(); ++r)
         {
             const std::size_t i = system.particleOf[r];
-            const bool corrected = !system.dirichlet[r] && p.type[i] == particleType::fluid;
             system.rhs[r] =
-                corrected ? b[r] + rho_ / dt * (divergenceStart[i] - divergence[i]) - c * p.pressure[i] : 0.0;
-            if (corrected)
-            {
-                // the defect as a divergence [1/s]
-                const double d = dt / rho_ * system.rhs[r];
-                sum += d * d;
-                ++rows;
-                if (k == 0) startSum += divergenceStart[i] * divergenceStart[i];
-            }
+                corrected(r) ? b[r] + rho_ / dt * (divergenceStart[i] - divergence[i]) - c * p.pressure[i] : 0.0;
         }
-        report.left.push_back(rows > 0 ? std::sqrt(sum / rows) : 0.0);
-        if (k == 0) report.start = rows > 0 ? std::sqrt(startSum / rows) : 0.0;
+        // the defect as a divergence [1/s]
+        report.left.push_back(rms([&](std::size_t r, std::size_t) { return dt / rho_ * system.rhs[r]; }));
         if (k == defectCorrections_) break;
         // The correction solves count in the run's PPE iterations, and age a kept preconditioner.
         std::vector<scalar> x(system.size(), 0.0);
-        solveSystem(system, x, "p (defect correction " + std::to_string(k + 1) + ")", time);
-        timers.add(phaseTimers::preconditioner, lastSolve_.setupSeconds);
-        timers.add(phaseTimers::solve, lastSolve_.solveSeconds);
+        solveSystem(system, x, "p (defect correction " + std::to_string(k + 1) + ")", time, timers);
         for (std::size_t r = 0; r < system.size(); ++r)
             if (!system.dirichlet[r]) p.pressure[system.particleOf[r]] += x[r];
     }

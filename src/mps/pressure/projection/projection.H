@@ -114,9 +114,10 @@ public:
 private:
     //- Assembles and solves the PPE into p.pressure (not clipped); returns the system
     poissonSystem solve(particles& p, const neighbourList& list, scalar dt, scalar time, phaseTimers& timers);
-    //- One solve of system from x, into x and lastSolve_: its log line ("Solving for WHAT") and
-    //  statistics; throws blowUp when it breaks down
-    void solveSystem(const poissonSystem& system, std::vector<scalar>& x, const std::string& what, scalar time);
+    //- One solve of system from x, into x and lastSolve_: its log line ("Solving for WHAT"),
+    //  timers and statistics; throws blowUp when it breaks down
+    void solveSystem(const poissonSystem& system, std::vector<scalar>& x, const std::string& what, scalar time,
+                     phaseTimers& timers);
     //- du = -(dt/rho) <grad p> of the fluid particles, 0 of the others
     void velocityChange(const particles& p, const neighbourList& nearList, scalar dt, std::vector<vector>& du) const;
     //- defectCorrections_ solves more towards the divergence of the gradient model as the matrix
