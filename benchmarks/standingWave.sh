@@ -191,17 +191,23 @@ done
 # reports the divergence the projection leaves, and changes nothing; -pairSum-defectN with the pair
 # form, the negative adjoint of the source's divergence: towards an orthogonal projection), the mixed
 # source's MPS divergence in place of the corrected one (-standardDivergence: the tutorial until
-# session 15)
+# session 15), the least-squares Laplacian in the PPE and the viscosity, solved by GMRES
+# (-leastSquares; -leastSquares-defect0 with the report)
 emptyCell() { echo "s/^  beta: 0.97/  beta: 0.97\\n  dirichlet: emptyCell\\n  cellSize: $1/"; }
 standardDivergence='s/^  divergence: corrected .*/  divergence: standard/'
 defect() { echo "s/^  clipNegativePressure: true/  defectCorrections: $1\\n  clipNegativePressure: true/"; }
 correctVelocity='s/^  coefficient: 0.1 /  correctVelocity: true\n  coefficient: 0.1 /'
+leastSquares='s/^  laplacian: 3.1$/  laplacian: 3.1\nlaplacian:\n  type: leastSquares/'
+gmres='s/^    solver: CG .*/    solver: GMRES/'
 for prefix in "" stillWater-; do
     a=$([ -z "$prefix" ] && echo 0.02 || echo 0)
-    for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0 -pairSum -negativePressureKept -defect0 -defect1 -defect2 -defect4 -pairSum-defect2 -standardDivergence; do
+    for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0 -pairSum -negativePressureKept -defect0 -defect1 -defect2 -defect4 -pairSum-defect2 -standardDivergence -leastSquares -leastSquares-defect0; do
         for velocity in "" -correctVelocity; do
+            solver=""
             case $option in
                 "") edit="" ;;
+                -leastSquares) edit=$leastSquares solver=$gmres ;;
+                -leastSquares-defect*) edit="$leastSquares; $(defect "${option#-leastSquares-defect}")" solver=$gmres ;;
                 -release*) edit="s/^  beta: 0.97/  beta: 0.97\\n  release: ${option#-release}/" ;;
                 -pairSum) edit="s/^  type: corrected .*/  type: pairSum/" ;;
                 -negativePressureKept) edit="s/clipNegativePressure: true/clipNegativePressure: false/" ;;
@@ -213,13 +219,13 @@ for prefix in "" stillWater-; do
             esac
             [ -z "$velocity" ] || edit="$edit${edit:+; }$correctVelocity"
             name=${prefix}waveFlumeTutorial$option$velocity
-            [ -z "$prefix$option$velocity" ] || { want $name && variant $name $a "$edit" ""; }
+            [ -z "$prefix$option$velocity" ] || { want $name && variant $name $a "$edit" "" "$solver"; }
             # ... at dt0/2 and dt0/4, and with the shift a step scaled with dt (A = 0.1 dt / 1e-3 s:
             # the same diffusion a second)
             for pair in 5e-4:0.05 2.5e-4:0.025; do
                 dt=${pair%:*} A=${pair#*:}
-                want $name-maxDeltaT$dt && variant $name-maxDeltaT$dt $a "$edit" "s/^maxDeltaT:.*/maxDeltaT: $dt/"
-                want $name-maxDeltaT$dt-shift$A && variant $name-maxDeltaT$dt-shift$A $a "$edit${edit:+; }s/coefficient: 0.1 /coefficient: $A /" "s/^maxDeltaT:.*/maxDeltaT: $dt/"
+                want $name-maxDeltaT$dt && variant $name-maxDeltaT$dt $a "$edit" "s/^maxDeltaT:.*/maxDeltaT: $dt/" "$solver"
+                want $name-maxDeltaT$dt-shift$A && variant $name-maxDeltaT$dt-shift$A $a "$edit${edit:+; }s/coefficient: 0.1 /coefficient: $A /" "s/^maxDeltaT:.*/maxDeltaT: $dt/" "$solver"
             done
         done
     done

@@ -15,6 +15,7 @@ add_executable(unitTests
   unit/modelFamiliesTest.C
   unit/pairSumGradientTest.C
   unit/regularisedOperatorsTest.C
+  unit/leastSquaresLaplacianTest.C
   unit/neighbourListTest.C
   unit/surfaceTensionTest.C
   unit/auxiliaryCellTest.C

@@ -10,6 +10,7 @@ add_library(mpsCore
   operators/operators.C
   operators/laplacian/laplacianModel/laplacianModel.C
   operators/laplacian/standard/standard.C
+  operators/laplacian/leastSquares/leastSquares.C
   freeSurface/freeSurfaceCriterion/freeSurfaceCriterion.C
   freeSurface/numberDensity/numberDensity.C
   freeSurface/auxiliaryCells/auxiliaryCells.C

@@ -252,7 +252,7 @@ TEST(projection, defectCorrectionsTakeOutTheDivergenceOneSolveLeaves)
         pressure::projection::defectReport defect;
         particles p;
     };
-    const auto project = [&](const std::string& corrections)
+    const auto project = [&](const std::string& corrections, const std::string& laplacianType = "standard")
     {
         particles p = test::squareLattice(24, 18, l0);
         std::mt19937 random(7);
@@ -272,13 +272,16 @@ TEST(projection, defectCorrectionsTakeOutTheDivergenceOneSolveLeaves)
                               "  clipNegativePressure: false\n"
                                   + corrections,
                               "system/mpsSchemes");
-        const laplacianModels::standard laplacian(schemes, disc);
+        const auto laplacian = laplacianModel::New(
+            dictionary::parse("laplacian:\n  type: " + laplacianType + "\n", "system/mpsSchemes"), disc);
         const auto criterion = freeSurface::freeSurfaceCriterion::New(schemes.subDict("freeSurface"), l0);
+        const std::string solver = laplacian->symmetric() ? "CG" : "GMRES";
         pressure::projection projection(
-            schemes, disc, laplacian, *criterion,
-            std::make_unique<pressure::pressureSolver>(dictionary::parse(
-                "solvers:\n  p:\n    solver: CG\n    tolerance: 1e-12\n    preconditioner:\n      type: RELAXATION\n",
-                "mpsSolution")),
+            schemes, disc, *laplacian, *criterion,
+            std::make_unique<pressure::pressureSolver>(
+                dictionary::parse("solvers:\n  p:\n    solver: " + solver
+                                      + "\n    tolerance: 1e-12\n    preconditioner:\n      type: RELAXATION\n",
+                                  "mpsSolution")),
             1000.0);
         phaseTimers timers;
         projection.apply(p, list, list, dt, 0.0, timers);
@@ -298,6 +301,12 @@ TEST(projection, defectCorrectionsTakeOutTheDivergenceOneSolveLeaves)
     for (std::size_t k = 1; k < defect.size(); ++k) EXPECT_LT(defect[k], defect[k - 1]) << "correction " << k;
     std::cout << "<div u*> " << corrected.defect.start << " 1/s; divergence defect [1/s]: " << defect[0] << ", "
               << defect[1] << ", " << defect[2] << ", " << defect[3] << "\n";
+
+    // The least-squares Laplacian (exact for a quadratic on these stencils) is nearer the divergence
+    // of the corrected gradient: one solve leaves less.
+    const projected leastSquares = project("  defectCorrections: 0\n", "leastSquares");
+    std::cout << "least-squares Laplacian: <div u*> " << leastSquares.defect.start << " 1/s; left "
+              << leastSquares.defect.left[0] << "\n";
 
     const laplacianModels::standard laplacian(dictionary::parse("", "system/mpsSchemes"), disc);
     const auto criterion = freeSurface::freeSurfaceCriterion::New(

@@ -51,6 +51,9 @@ public:
     //- One-line description for the log ("CG + RELAXATION")
     virtual std::string description() const = 0;
 
+    //- The Krylov method asks for a symmetric positive definite matrix (CG)
+    virtual bool needsSymmetricMatrix() const = 0;
+
     //- Relative residual the solve aims at [-]
     virtual scalar tolerance() const = 0;
 };

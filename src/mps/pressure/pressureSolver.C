@@ -320,6 +320,8 @@ std::string pressureSolver::description() const { return impl_->solverName + " +
 
 scalar pressureSolver::tolerance() const { return impl_->tolerance; }
 
+bool pressureSolver::needsSymmetricMatrix() const { return impl_->solverName == "CG"; }
+
 solveResult pressureSolver::solve(const poissonSystem& system, std::vector<scalar>& x)
 {
     solveResult result;

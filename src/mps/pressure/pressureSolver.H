@@ -77,6 +77,7 @@ public:
     solveResult solve(const poissonSystem& system, std::vector<scalar>& x) override;
     std::string description() const override;
     scalar tolerance() const override;
+    bool needsSymmetricMatrix() const override;
 
 private:
     struct impl;

@@ -46,6 +46,11 @@ projection::projection(const dictionary& schemes, const kernel::discretisation& 
     if (!(compressibility_ >= 0.0 && std::isfinite(compressibility_)))
         dict.fail("compressibility", "keyword 'compressibility': expected a value >= 0 [1/Pa]");
     dict.checkUnknownKeys();
+    if (!laplacian_.symmetric() && solver_ && solver_->needsSymmetricMatrix())
+        schemes.subDictOrEmpty("laplacian")
+            .fail("type", "keyword 'type': the " + laplacian_.description()
+                              + " Laplacian makes the PPE matrix nonsymmetric, which " + solver_->description()
+                              + " (system/mpsSolution) cannot solve: set solvers.p.solver to GMRES or BiCGStab");
     gradient_ = pressureGradient::New(schemes, disc);
 }
 

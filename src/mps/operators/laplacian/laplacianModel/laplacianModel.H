@@ -62,6 +62,9 @@ public:
     virtual void pairCoefficients(const particles& p, std::span<const std::int32_t> neighbours, std::size_t i,
                                   scalar* a) const = 0;
 
+    //- a_ij == a_ji for every pair: the PPE matrix is symmetric (CG may solve it)
+    virtual bool symmetric() const { return true; }
+
     //- Radius within which particles couple [m]
     virtual scalar radius() const = 0;
 

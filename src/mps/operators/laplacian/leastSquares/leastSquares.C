@@ -1,0 +1,156 @@
+#include "operators/laplacian/leastSquares/leastSquares.H"
+
+#include "core/parallel.H"
+#include "io/dictionary.H"
+
+#include <Eigen/Dense>
+
+#include <cmath>
+
+namespace mps::laplacianModels
+{
+
+namespace
+{
+const laplacianModel::table::add<leastSquares> registration("leastSquares");
+
+// The basis: nDim linear and nDim (nDim + 1) / 2 quadratic terms
+constexpr int basisSize = nDim + nDim * (nDim + 1) / 2;
+using basisVector = Eigen::Matrix<scalar, basisSize, 1>;
+using basisMatrix = Eigen::Matrix<scalar, basisSize, basisSize>;
+
+basisVector basis(const vector& r, scalar re)
+{
+    basisVector q;
+    const vector s = r / re;
+    int k = 0;
+    for (int a = 0; a < nDim; ++a) q(k++) = s(a);
+    for (int a = 0; a < nDim; ++a)
+        for (int b = a; b < nDim; ++b) q(k++) = s(a) * s(b);
+    return q;
+}
+
+// The fit's Laplacian: 2 / re^2 times the coefficient of each s_a^2
+basisVector laplacianSelector(scalar re)
+{
+    basisVector e = basisVector::Zero();
+    int k = nDim;
+    for (int a = 0; a < nDim; ++a)
+        for (int b = a; b < nDim; ++b, ++k)
+            if (a == b) e(k) = 2.0 / (re * re);
+    return e;
+}
+
+scalar fitWeight(scalar r, scalar re) { return r < re ? (1.0 - r / re) * (1.0 - r / re) : 0.0; }
+
+scalar smallestEigenvalue(const basisMatrix& m)
+{
+    Eigen::SelfAdjointEigenSolver<basisMatrix> eigen(m, Eigen::EigenvaluesOnly);
+    return eigen.eigenvalues()(0);
+}
+
+} // namespace
+
+leastSquares::leastSquares(const dictionary& dict, const kernel::discretisation& disc)
+    : radius_(disc.reLaplacian), standardCoefficient_(2.0 * nDim / (disc.laplacian.lambda * disc.laplacian.n0)),
+      conditionLimit_(dict.getOrDefault<double>("conditionLimit", 0.2))
+{
+    if (!(conditionLimit_ > 0.0 && conditionLimit_ < 1.0))
+        dict.fail("conditionLimit", "keyword 'conditionLimit': expected a value in (0, 1)");
+    // M on the square (cubic) lattice of spacing l0 around a particle
+    basisMatrix lattice = basisMatrix::Zero();
+    const int reach = static_cast<int>(std::ceil(radius_ / disc.l0));
+    Eigen::Matrix<int, nDim, 1> index = Eigen::Matrix<int, nDim, 1>::Constant(-reach);
+    for (;;)
+    {
+        const vector r = index.cast<scalar>() * disc.l0;
+        const scalar w = fitWeight(r.norm(), radius_);
+        if (index.any() && w > 0.0)
+        {
+            const basisVector q = basis(r, radius_);
+            lattice.noalias() += w * q * q.transpose();
+        }
+        int a = 0;
+        for (; a < nDim && ++index(a) > reach; ++a) index(a) = -reach;
+        if (a == nDim) break;
+    }
+    latticeEigenvalue_ = smallestEigenvalue(lattice);
+}
+
+void leastSquares::pairCoefficients(const particles& p, std::span<const std::int32_t> neighbours, std::size_t i,
+                                    scalar* a) const
+{
+    const scalar re2 = radius_ * radius_;
+    // j enters the row: it carries pressure and lies within the radius
+    auto couples = [&](std::size_t k, vector& rij)
+    {
+        rij = p.position[neighbours[k]] - p.position[i];
+        const scalar r2 = rij.squaredNorm();
+        return p.type[neighbours[k]] != particleType::dummy && r2 < re2 && r2 > 0.0;
+    };
+    vector rij;
+    basisMatrix moment = basisMatrix::Zero();
+    for (std::size_t k = 0; k < neighbours.size(); ++k)
+    {
+        a[k] = 0.0;
+        if (!couples(k, rij)) continue;
+        const basisVector q = basis(rij, radius_);
+        moment.noalias() += fitWeight(rij.norm(), radius_) * q * q.transpose();
+    }
+    if (smallestEigenvalue(moment) >= conditionLimit_ * latticeEigenvalue_)
+    {
+        // M is symmetric, so e^T M^-1 q = (M^-1 e)^T q
+        const basisVector row = moment.ldlt().solve(laplacianSelector(radius_));
+        scalar diagonal = 0.0;
+        for (std::size_t k = 0; k < neighbours.size(); ++k)
+        {
+            if (!couples(k, rij)) continue;
+            a[k] = fitWeight(rij.norm(), radius_) * row.dot(basis(rij, radius_));
+            diagonal += a[k];
+        }
+        // A one-sided fit can weigh the far side negative as a whole: the PPE row would lose its
+        // positive diagonal, so such a row keeps the standard coefficients.
+        if (diagonal > 0.0) return;
+    }
+    for (std::size_t k = 0; k < neighbours.size(); ++k)
+        a[k] = couples(k, rij) ? standardCoefficient_ * kernel::weight(rij.norm(), radius_) : 0.0;
+}
+
+void leastSquares::apply(const particles& p, const neighbourList& list, const std::vector<scalar>& phi,
+                         std::vector<scalar>& result) const
+{
+    sum(p, list, phi, result);
+}
+
+void leastSquares::apply(const particles& p, const neighbourList& list, const std::vector<vector>& phi,
+                         std::vector<vector>& result) const
+{
+    sum(p, list, phi, result);
+}
+
+template <class Value>
+void leastSquares::sum(const particles& p, const neighbourList& list, const std::vector<Value>& phi,
+                       std::vector<Value>& result) const
+{
+    Value zero;
+    if constexpr (std::is_same_v<Value, scalar>)
+        zero = 0.0;
+    else
+        zero = Value::Zero();
+    result.assign(p.size(), zero);
+    forEachParticle(p.size(),
+                    [&](std::size_t i)
+                    {
+                        if (p.type[i] == particleType::dummy) return;
+                        const auto neighbours = list.neighbours(i);
+                        thread_local std::vector<scalar> a;
+                        a.resize(neighbours.size());
+                        pairCoefficients(p, neighbours, i, a.data());
+                        Value total = zero;
+                        for (std::size_t k = 0; k < neighbours.size(); ++k)
+                            if (a[k] != 0.0) total += a[k] * (phi[neighbours[k]] - phi[i]);
+                        result[i] = total;
+                    });
+}
+
+} // namespace mps::laplacianModels
