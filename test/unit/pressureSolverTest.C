@@ -324,4 +324,18 @@ TEST(projection, defectCorrectionsTakeOutTheDivergenceOneSolveLeaves)
     EXPECT_NE(negative.find("expected a count >= 0"), std::string::npos) << negative;
     const std::string blind = errorOf("  defectCorrections: 1\n");
     EXPECT_NE(blind.find("needs a source that sees the velocity"), std::string::npos) << blind;
+
+    // CG cannot solve the nonsymmetric matrix of the least-squares Laplacian
+    const dictionary leastSquaresSchemes = dictionary::parse("laplacian:\n  type: leastSquares\n", "system/mpsSchemes");
+    const auto leastSquaresLaplacian = laplacianModel::New(leastSquaresSchemes, disc);
+    const std::string cg = test::inputErrorOf(
+        [&]
+        {
+            pressure::projection(leastSquaresSchemes, disc, *leastSquaresLaplacian, *criterion,
+                                 std::make_unique<pressure::pressureSolver>(
+                                     dictionary::parse("solvers:\n  p:\n    solver: CG\n", "mpsSolution")),
+                                 1000.0);
+        });
+    EXPECT_NE(cg.find("system/mpsSchemes:2:"), std::string::npos) << cg;
+    EXPECT_NE(cg.find("set solvers.p.solver to GMRES or BiCGStab"), std::string::npos) << cg;
 }
