@@ -16,6 +16,7 @@ add_executable(unitTests
   unit/pairSumGradientTest.C
   unit/regularisedOperatorsTest.C
   unit/leastSquaresLaplacianTest.C
+  unit/velocityFilterTest.C
   unit/neighbourListTest.C
   unit/surfaceTensionTest.C
   unit/auxiliaryCellTest.C

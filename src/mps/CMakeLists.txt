@@ -23,6 +23,8 @@ add_library(mpsCore
   regularisation/particleRegularisation/particleRegularisation.C
   regularisation/collision/collision.C
   regularisation/shifting/shifting.C
+  regularisation/velocityFilter/velocityFilter.C
+  regularisation/leastSquaresLaplacian/leastSquaresLaplacian.C
   boundary/waveMaker/waveTheory/waveTheory.C
   boundary/waveMaker/paddleSignal/paddleSignal.C
   boundary/waveMaker/waveMaker/waveMaker.C

@@ -12,6 +12,7 @@
 #include "pressure/gradient/pressureGradient/pressureGradient.H"
 #include "pressure/source/ppeSource/ppeSource.H"
 #include "regularisation/particleRegularisation/particleRegularisation.H"
+#include "regularisation/velocityFilter/velocityFilter.H"
 #include "surfaceTension/surfaceTensionModel/surfaceTensionModel.H"
 
 #include "inputErrorOf.H"
@@ -105,6 +106,9 @@ TEST(modelFamilies, unknownNameInEachFamilyNamesTheFileLineAndTheValidNames)
           [&](const dictionary& d) { ppeSource::New(d.subDict("pressurePoisson"), disc); }}},
         {"particle regularisation",
          {"regularisation:\n  type: colision\n", [&](const dictionary& d) { particleRegularisation::New(d, 0.01); }}},
+        {"velocity filter",
+         {"velocityFilter:\n  type: leastSquaresLaplacan\n",
+          [&](const dictionary& d) { velocityFilter::New(d, disc); }}},
         {"wave maker",
          {"waveMaker:\n  type: pistn\n  paddle: paddle\n",
           [&](const dictionary& d) {

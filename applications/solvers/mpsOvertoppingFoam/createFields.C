@@ -67,6 +67,8 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
     if (surfaceTension_) surfaceTension_->addFields(particles_);
     particles_.fields.dropUnclaimed();
     regularisation_ = particleRegularisation::New(schemes, disc_.l0);
+    velocityFilter_ = velocityFilter::New(schemes, disc_);
+    statistics_.filtered = velocityFilter_ != nullptr;
     projection_ = std::make_unique<pressure::projection>(
         schemes, disc_, *laplacian_, *freeSurface_,
         std::make_unique<pressure::pressureSolver>(dictionary::read(caseDir_, "system/mpsSolution")), props_.rho);

@@ -169,6 +169,7 @@ int mpsSolver::run()
         if (index_ == startIndex_ + 1) statistics_.firstStepDone();
         // Counted once the step is kept, not for the attempts repeated with a shorter deltaT.
         statistics_.regularisationEnergy += stepRegularisationEnergy_;
+        statistics_.filterEnergy += stepFilterEnergy_;
 
         for (auto& f : functionObjects_) f->execute(particles_, time_, deltaT_);
         rereadControlDict();

@@ -10,7 +10,7 @@ Description
         setDeltaT.C          the time step from its stability limits and the write times, and
                              the acceleration of the step taken, which limits the next
         surfaceLayer.C       surface layer and surface tension at the start of a step
-        predictor.C          explicit viscosity, gravity and surface tension, u* and r*, regularisation
+        predictor.C          explicit viscosity, gravity, surface tension and velocity filter, u* and r*, regularisation
         pressureCorrector.C  the pressure step (pressure::projection): n*, free surface, PPE,
                              solve, u = u* - dt/rho grad p, r = r* + dt u'
         checkParticles.C     NaN and escape diagnosis; removal of water leaving an open domain
@@ -40,6 +40,7 @@ Description
 #include "pressure/pressureSolver.H"
 #include "pressure/projection/projection.H"
 #include "regularisation/particleRegularisation/particleRegularisation.H"
+#include "regularisation/velocityFilter/velocityFilter.H"
 #include "runStatistics.H"
 #include "stepRollback.H"
 #include "surfaceTension/surfaceTensionModel/surfaceTensionModel.H"
@@ -121,6 +122,7 @@ private:
     std::vector<std::uint8_t> tensionCarriers_;
     //- Null for none
     std::unique_ptr<mps::particleRegularisation> regularisation_;
+    std::unique_ptr<mps::velocityFilter> velocityFilter_;
     //- Wave maker and absorption of constant/waveProperties; null when the case has none
     std::unique_ptr<mps::waveMaker> waveMaker_;
     std::unique_ptr<mps::absorption> absorption_;
@@ -150,6 +152,8 @@ private:
     std::vector<mps::vector> stepStartVelocity_;
     //- Kinetic and potential energy the regularisation put into the fluid in this step [J/m in 2D]
     runStatistics::energyChange stepRegularisationEnergy_;
+    //- Kinetic energy the velocity filter put into the fluid in this step [J/m in 2D]
+    mps::scalar stepFilterEnergy_ = 0.0;
     //- Id of the particle with that acceleration
     std::int64_t fastestAccelerated_ = -1;
     mps::neighbourList list_;

@@ -30,6 +30,17 @@ void mpsSolver::predictor()
         const scalar dt = deltaT_;
         // With absorption r* moves after it, in its own pass.
         const bool predict = predicted && !absorption_;
+        // The filter's change, from the start-of-step velocities, and the kinetic energy it puts in
+        std::vector<vector> filterChange;
+        stepFilterEnergy_ = 0.0;
+        if (velocityFilter_)
+        {
+            velocityFilter_->velocityChange(particles_, list_, dt, filterChange);
+            scalar change = 0.0;
+            for (std::size_t i = 0; i < particles_.size(); ++i)
+                change += filterChange[i].dot(particles_.velocity[i] + 0.5 * filterChange[i]);
+            stepFilterEnergy_ = change * props_.rho * std::pow(disc_.l0, nDim);
+        }
         const std::vector<vector>* tension = surfaceTension_ ? &surfaceTension_->acceleration(particles_) : nullptr;
         forEachParticle(particles_.size(),
                         [&](std::size_t i)
@@ -39,6 +50,7 @@ void mpsSolver::predictor()
                             if (!lapU.empty()) a += props_.nu * lapU[i];
                             if (tension) a += (*tension)[i];
                             particles_.velocity[i] += dt * a;
+                            if (!filterChange.empty()) particles_.velocity[i] += filterChange[i];
                             if (predict) particles_.position[i] += dt * particles_.velocity[i];
                         });
     }

@@ -14,6 +14,9 @@ void runStatistics::report(std::ostream& os, long steps, std::size_t particles, 
        << " removed on leaving the domain\n"
        << "Kinetic energy put in by the particle regularisation over the run: " << regularisationEnergy.kinetic
        << " J/m (negative: taken out); potential energy: " << regularisationEnergy.potential << " J/m\n";
+    if (filtered)
+        os << "Kinetic energy put in by the velocity filter over the run: " << filterEnergy
+           << " J/m (negative: taken out)\n";
     // Per particle: the peak above start-up, and the same without the code first run in the first
     // step (the solvers' libraries), which does not grow with the particles: the data.
     const std::size_t peak = mps::peakResidentBytes();

@@ -42,6 +42,9 @@ public:
     };
     //- ... by the particle regularisation over the run
     energyChange regularisationEnergy;
+    //- ... by the velocity filter over the run (kinetic only: it moves no particle), when there is one
+    bool filtered = false;
+    double filterEnergy = 0.0;
 
     //- After the first step of the run: the code of every phase is paged in by then
     void firstStepDone() { firstStepFileBytes_ = mps::fileBackedResidentBytes(); }

@@ -49,21 +49,26 @@ scalar smallestEigenvalue(const basisMatrix& m)
     return eigen.eigenvalues()(0);
 }
 
+double conditionLimitOf(const dictionary& dict)
+{
+    const double limit = dict.getOrDefault<double>("conditionLimit", 0.2);
+    if (!(limit > 0.0 && limit < 1.0))
+        dict.fail("conditionLimit", "keyword 'conditionLimit': expected a value in (0, 1)");
+    return limit;
+}
+
 } // namespace
 
-leastSquares::leastSquares(const dictionary& dict, const kernel::discretisation& disc)
-    : radius_(disc.reLaplacian), standardCoefficient_(2.0 * nDim / (disc.laplacian.lambda * disc.laplacian.n0)),
-      conditionLimit_(dict.getOrDefault<double>("conditionLimit", 0.2))
+leastSquaresFit::leastSquaresFit(scalar radius, scalar l0, scalar conditionLimit)
+    : radius_(radius), conditionLimit_(conditionLimit)
 {
-    if (!(conditionLimit_ > 0.0 && conditionLimit_ < 1.0))
-        dict.fail("conditionLimit", "keyword 'conditionLimit': expected a value in (0, 1)");
     // M on the square (cubic) lattice of spacing l0 around a particle
     basisMatrix lattice = basisMatrix::Zero();
-    const int reach = static_cast<int>(std::ceil(radius_ / disc.l0));
+    const int reach = static_cast<int>(std::ceil(radius_ / l0));
     Eigen::Matrix<int, nDim, 1> index = Eigen::Matrix<int, nDim, 1>::Constant(-reach);
     for (;;)
     {
-        const vector r = index.cast<scalar>() * disc.l0;
+        const vector r = index.cast<scalar>() * l0;
         const scalar w = fitWeight(r.norm(), radius_);
         if (index.any() && w > 0.0)
         {
@@ -77,16 +82,17 @@ leastSquares::leastSquares(const dictionary& dict, const kernel::discretisation&
     latticeEigenvalue_ = smallestEigenvalue(lattice);
 }
 
-void leastSquares::pairCoefficients(const particles& p, std::span<const std::int32_t> neighbours, std::size_t i,
-                                    scalar* a) const
+bool leastSquaresFit::coefficients(const particles& p, std::span<const std::int32_t> neighbours, std::size_t i,
+                                   bool withWalls, scalar* a) const
 {
     const scalar re2 = radius_ * radius_;
-    // j enters the row: it carries pressure and lies within the radius
+    // j enters the fit: it carries a value and lies within the radius
     auto couples = [&](std::size_t k, vector& rij)
     {
+        const particleType type = p.type[neighbours[k]];
         rij = p.position[neighbours[k]] - p.position[i];
         const scalar r2 = rij.squaredNorm();
-        return p.type[neighbours[k]] != particleType::dummy && r2 < re2 && r2 > 0.0;
+        return (type == particleType::fluid || (withWalls && type == particleType::wall)) && r2 < re2 && r2 > 0.0;
     };
     vector rij;
     basisMatrix moment = basisMatrix::Zero();
@@ -97,23 +103,42 @@ void leastSquares::pairCoefficients(const particles& p, std::span<const std::int
         const basisVector q = basis(rij, radius_);
         moment.noalias() += fitWeight(rij.norm(), radius_) * q * q.transpose();
     }
-    if (smallestEigenvalue(moment) >= conditionLimit_ * latticeEigenvalue_)
-    {
-        // M is symmetric, so e^T M^-1 q = (M^-1 e)^T q
-        const basisVector row = moment.ldlt().solve(laplacianSelector(radius_));
-        scalar diagonal = 0.0;
-        for (std::size_t k = 0; k < neighbours.size(); ++k)
-        {
-            if (!couples(k, rij)) continue;
-            a[k] = fitWeight(rij.norm(), radius_) * row.dot(basis(rij, radius_));
-            diagonal += a[k];
-        }
-        // A one-sided fit can weigh the far side negative as a whole: the PPE row would lose its
-        // positive diagonal, so such a row keeps the standard coefficients.
-        if (diagonal > 0.0) return;
-    }
+    if (smallestEigenvalue(moment) < conditionLimit_ * latticeEigenvalue_) return false;
+    // M is symmetric, so e^T M^-1 q = (M^-1 e)^T q
+    const basisVector row = moment.ldlt().solve(laplacianSelector(radius_));
+    scalar diagonal = 0.0;
     for (std::size_t k = 0; k < neighbours.size(); ++k)
-        a[k] = couples(k, rij) ? standardCoefficient_ * kernel::weight(rij.norm(), radius_) : 0.0;
+    {
+        if (!couples(k, rij)) continue;
+        a[k] = fitWeight(rij.norm(), radius_) * row.dot(basis(rij, radius_));
+        diagonal += a[k];
+    }
+    // A one-sided fit can weigh the far side negative as a whole: a PPE row would lose its
+    // positive diagonal.
+    if (diagonal > 0.0) return true;
+    std::fill(a, a + neighbours.size(), 0.0);
+    return false;
+}
+
+leastSquares::leastSquares(const dictionary& dict, const kernel::discretisation& disc)
+    : fit_(disc.reLaplacian, disc.l0, conditionLimitOf(dict)),
+      standardCoefficient_(2.0 * nDim / (disc.laplacian.lambda * disc.laplacian.n0))
+{
+}
+
+void leastSquares::pairCoefficients(const particles& p, std::span<const std::int32_t> neighbours, std::size_t i,
+                                    scalar* a) const
+{
+    if (fit_.coefficients(p, neighbours, i, true, a)) return;
+    const scalar re2 = fit_.radius() * fit_.radius();
+    for (std::size_t k = 0; k < neighbours.size(); ++k)
+    {
+        const std::int32_t j = neighbours[k];
+        const scalar r2 = (p.position[j] - p.position[i]).squaredNorm();
+        a[k] = p.type[j] == particleType::dummy || !(r2 < re2) || r2 == 0.0
+                   ? 0.0
+                   : standardCoefficient_ * kernel::weight(std::sqrt(r2), fit_.radius());
+    }
 }
 
 void leastSquares::apply(const particles& p, const neighbourList& list, const std::vector<scalar>& phi,

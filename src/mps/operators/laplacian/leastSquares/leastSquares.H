@@ -37,6 +37,29 @@ Description
 namespace mps::laplacianModels
 {
 
+//- The least-squares fit of one particle's Laplacian coefficients (above), shared by the Laplacian
+//  model and the velocity filter (regularisation/leastSquaresLaplacian)
+class leastSquaresFit
+{
+public:
+    //- re [m], l0 [m] (the lattice the condition limit refers to), conditionLimit in (0, 1)
+    leastSquaresFit(scalar radius, scalar l0, scalar conditionLimit);
+
+    //- a_ij of particle i for each of its neighbours, in list order, over the neighbours that carry
+    //  a value (fluid particles, and wall particles when withWalls) within the radius; false, with
+    //  every a_ij zero, where the fit is ill-conditioned or its coefficients sum to zero or less
+    bool coefficients(const particles& p, std::span<const std::int32_t> neighbours, std::size_t i, bool withWalls,
+                      scalar* a) const;
+
+    scalar radius() const { return radius_; }
+
+private:
+    scalar radius_;
+    scalar conditionLimit_;
+    //- The smaller eigenvalue of M on the lattice
+    scalar latticeEigenvalue_;
+};
+
 class leastSquares : public laplacianModel
 {
 public:
@@ -51,7 +74,7 @@ public:
                           scalar* a) const override;
 
     bool symmetric() const override { return false; }
-    scalar radius() const override { return radius_; }
+    scalar radius() const override { return fit_.radius(); }
     std::string description() const override { return "leastSquares"; }
 
 private:
@@ -59,12 +82,9 @@ private:
     void sum(const particles& p, const neighbourList& list, const std::vector<Value>& phi,
              std::vector<Value>& result) const;
 
-    scalar radius_;
-    //- The standard model's 2D / (lambda n0), for the fall-back rows
+    leastSquaresFit fit_;
+    //- The standard model's 2D / (lambda n0), for the rows the fit does not take
     scalar standardCoefficient_;
-    scalar conditionLimit_;
-    //- The smaller eigenvalue of M on the lattice
-    scalar latticeEigenvalue_;
 };
 
 } // namespace mps::laplacianModels

@@ -1,0 +1,65 @@
+#include "regularisation/leastSquaresLaplacian/leastSquaresLaplacian.H"
+
+#include "core/parallel.H"
+#include "io/dictionary.H"
+#include "neighbour/neighbourList.H"
+
+#include <sstream>
+
+namespace mps::velocityFilters
+{
+
+namespace
+{
+const velocityFilter::table::add<leastSquaresLaplacian> registration("leastSquaresLaplacian");
+
+scalar viscosityOf(const dictionary& dict)
+{
+    const scalar nu = dict.get<double>("viscosity");
+    if (!(nu > 0.0 && std::isfinite(nu))) dict.fail("viscosity", "keyword 'viscosity': expected a value > 0 [m^2/s]");
+    return nu;
+}
+
+scalar conditionLimitOf(const dictionary& dict)
+{
+    const scalar limit = dict.getOrDefault<double>("conditionLimit", 0.2);
+    if (!(limit > 0.0 && limit < 1.0))
+        dict.fail("conditionLimit", "keyword 'conditionLimit': expected a value in (0, 1)");
+    return limit;
+}
+
+} // namespace
+
+leastSquaresLaplacian::leastSquaresLaplacian(const dictionary& dict, const kernel::discretisation& disc)
+    : viscosity_(viscosityOf(dict)), fit_(disc.reLaplacian, disc.l0, conditionLimitOf(dict))
+{
+}
+
+void leastSquaresLaplacian::velocityChange(const particles& p, const neighbourList& list, scalar dt,
+                                           std::vector<vector>& du) const
+{
+    du.assign(p.size(), vector::Zero());
+    const scalar factor = dt * viscosity_;
+    forEachParticle(p.size(),
+                    [&](std::size_t i)
+                    {
+                        if (p.type[i] != particleType::fluid || p.freeSurface[i]) return;
+                        const auto neighbours = list.neighbours(i);
+                        thread_local std::vector<scalar> a;
+                        a.resize(neighbours.size());
+                        if (!fit_.coefficients(p, neighbours, i, false, a.data())) return;
+                        vector lap = vector::Zero();
+                        for (std::size_t k = 0; k < neighbours.size(); ++k)
+                            if (a[k] != 0.0) lap += a[k] * (p.velocity[neighbours[k]] - p.velocity[i]);
+                        du[i] = factor * lap;
+                    });
+}
+
+std::string leastSquaresLaplacian::description() const
+{
+    std::ostringstream s;
+    s << "leastSquaresLaplacian (viscosity " << viscosity_ << " m^2/s)";
+    return s.str();
+}
+
+} // namespace mps::velocityFilters

@@ -1,0 +1,124 @@
+// The velocity filter of the least-squares Laplacian: it leaves a potential flow alone on
+// disordered stencils, takes the energy out of particle-scale noise, sets no condition at a wall,
+// does nothing on the free surface, and checks its entries.
+#include "inputErrorOf.H"
+#include "io/dictionary.H"
+#include "neighbour/neighbourList.H"
+#include "regularisation/leastSquaresLaplacian/leastSquaresLaplacian.H"
+#include "testLattice.H"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace mps;
+
+namespace
+{
+
+const double l0 = 0.01, dt = 1e-3;
+const kernel::discretisation disc(l0, 2.1, 2.1, 3.1);
+
+particles disorderedLattice(int nx, int ny, scalar amplitude, unsigned seed)
+{
+    particles p = test::squareLattice(nx, ny, l0);
+    std::mt19937 random(seed);
+    std::uniform_real_distribution<scalar> offset(-amplitude * l0, amplitude * l0);
+    for (vector& x : p.position) x += vector(offset(random), offset(random));
+    p.freeSurface.assign(p.size(), 0);
+    return p;
+}
+
+velocityFilters::leastSquaresLaplacian filterOf(const std::string& entries = "viscosity: 1e-3\n")
+{
+    return {dictionary::parse(entries, "system/mpsSchemes"), disc};
+}
+
+std::vector<vector> changeOf(const particles& p)
+{
+    neighbourList list;
+    list.build(p.position, disc.largestRadius());
+    std::vector<vector> du;
+    filterOf().velocityChange(p, list, dt, du);
+    return du;
+}
+
+} // namespace
+
+TEST(leastSquaresLaplacianFilter, leavesAPotentialFlowAlone)
+{
+    // u = grad(x^2 - y^2 + x^3 - 3 x y^2): quadratic and harmonic, so lap u = 0; the fit is exact
+    particles p = disorderedLattice(18, 16, 0.2, 11);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const scalar x = p.position[i].x(), y = p.position[i].y();
+        p.velocity[i] = vector(2 * x + 3 * x * x - 3 * y * y, -2 * y - 6 * x * y);
+    }
+    const std::vector<vector> du = changeOf(p);
+    int acted = 0;
+    scalar largest = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        largest = std::max(largest, du[i].norm());
+        const int column = int(i) % 18, row = int(i) / 18;
+        acted += column > 0 && column < 17 && row > 0 && row < 15;
+    }
+    EXPECT_LT(largest, 1e-12);
+    EXPECT_GT(acted, 150);
+}
+
+TEST(leastSquaresLaplacianFilter, takesTheEnergyOutOfParticleScaleNoise)
+{
+    particles p = disorderedLattice(18, 16, 0.15, 5);
+    std::mt19937 random(3);
+    std::uniform_real_distribution<scalar> noise(-0.01, 0.01);
+    for (vector& u : p.velocity) u = vector(noise(random), noise(random));
+    const std::vector<vector> du = changeOf(p);
+    scalar before = 0.0, after = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        before += p.velocity[i].squaredNorm();
+        after += (p.velocity[i] + du[i]).squaredNorm();
+    }
+    // nu_f dt / l0^2 = 0.01: a noise of wavenumber about pi / l0 loses about 10 % of its energy a
+    // step; white noise on these stencils a few per cent.
+    EXPECT_LT(after, 0.99 * before);
+    EXPECT_GT(after, 0.5 * before);
+}
+
+TEST(leastSquaresLaplacianFilter, setsNoConditionAtAWallAndSkipsTheSurface)
+{
+    // A uniform flow along a wall: no-slip would slow the water next to it; the filter, which
+    // leaves the wall out of its fit, does not. A free-surface particle is not filtered.
+    particles p = test::squareLattice(16, 12, l0);
+    p.freeSurface.assign(p.size(), 0);
+    for (std::size_t i = 0; i < 16 * 3; ++i) p.type[i] = particleType::wall; // three rows of wall
+    for (std::size_t i = 0; i < p.size(); ++i)
+        p.velocity[i] = p.type[i] == particleType::wall ? vector::Zero() : vector(0.3, 0.0);
+    const std::size_t surface = 16 * 8 + 8;
+    p.freeSurface[surface] = 1;
+    p.velocity[surface] = vector(0.5, 0.0);
+    const std::vector<vector> du = changeOf(p);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (i == surface)
+        {
+            EXPECT_EQ(du[i], vector::Zero());
+        }
+        else if ((p.position[i] - p.position[surface]).norm() >= disc.reLaplacian)
+        {
+            // The surface particle's neighbours see its odd velocity; the rest nothing at all.
+            EXPECT_LT(du[i].norm(), 1e-14) << "particle " << i;
+        }
+    }
+}
+
+TEST(leastSquaresLaplacianFilter, checksItsEntries)
+{
+    const std::string missing = test::inputErrorOf([] { filterOf(""); });
+    EXPECT_NE(missing.find("viscosity"), std::string::npos) << missing;
+    const std::string negative = test::inputErrorOf([] { filterOf("viscosity: -1e-3\n"); });
+    EXPECT_NE(negative.find("system/mpsSchemes:1:"), std::string::npos) << negative;
+    EXPECT_NE(negative.find("expected a value > 0"), std::string::npos) << negative;
+}
