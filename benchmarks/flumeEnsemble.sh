@@ -7,7 +7,8 @@
 # each (OMP_NUM_THREADS=1 unless set; doc/waves.md).
 #     benchmarks/flumeEnsemble.sh [WORK_DIR=run/flumeEnsemble] [MEMBERS=3] [FIRST_MEMBER=0] [SED]
 # SED, if given, edits each member's system/mpsSchemes: another scheme on the same flume, e.g.
-# 's/^  divergence: corrected .*/  divergence: standard/' (the tutorial until session 15).
+# '/^velocityFilter:/,/^  viscosity:/d' (no velocity filter: the tutorial of session 15), with
+# 's/^  divergence: corrected .*/  divergence: standard/' too (the tutorial until session 15).
 # A member takes about 11 minutes on one core. FIRST_MEMBER skips the members before it (their
 # cases are kept in WORK_DIR and read again, whatever SED they were run with).
 set -euo pipefail

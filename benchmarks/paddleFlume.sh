@@ -5,13 +5,14 @@
 # target H = 0.04 m, and the reflection. Variants:
 #   l0=10mm   the tutorial's spacing (about 6 minutes on one core)
 #   l0=5mm    half of it, the same step (about 35 minutes)
-#   flux[-standardDivergence]
+#   flux[-standardDivergence|-noFilter]
 #             l0 = 10 mm to 4 s, particle files every 0.05 s, then benchmarks/paddleFlux.py over
 #             [2, 4] s: how much of the paddle's velocity and flux the water takes up
-#   l0=10mm-standardDivergence, l0=10mm-tau0.02
+#   l0=10mm-standardDivergence, l0=10mm-noFilter, l0=10mm-tau0.02
 #             the tutorial's spacing with the mixed source's MPS divergence in place of the
-#             corrected one (the tutorial until session 15), or a density feedback five times as
-#             strong (mixedTimeScale 0.02 s)
+#             corrected one and no velocity filter (the tutorial until session 15), without the
+#             velocity filter only (the tutorial of session 15), or a density feedback five times
+#             as strong (mixedTimeScale 0.02 s)
 #   l0=10mm[-standardDivergence]-tolerance0.8e-8, ...-tolerance1.25e-8
 #             members of an ensemble: the same physics to the PPE's tolerance
 #     benchmarks/paddleFlume.sh [WORK_DIR=run/paddleFlume] [NAME...]
@@ -49,8 +50,10 @@ want() { variants+=("$1"); [ ${#names[@]} -eq 0 ] || [[ " ${names[*]} " == *" $1
 names=("$@")
 want l0=10mm && variant l0=10mm "" ""
 want l0=5mm && variant l0=5mm 's/particleSpacing: 0.01 /particleSpacing: 0.005 /' ""
-standard='s/^  divergence: corrected .*/  divergence: standard/'
+noFilter='/^velocityFilter:/,/^  viscosity:/d'
+standard="s/^  divergence: corrected .*/  divergence: standard/; $noFilter"
 want l0=10mm-standardDivergence && variant l0=10mm-standardDivergence "" "" "$standard"
+want l0=10mm-noFilter && variant l0=10mm-noFilter "" "" "$noFilter"
 for tolerance in 0.8e-8 1.25e-8; do
     member="s/^    tolerance: .*/    tolerance: $tolerance/"
     want l0=10mm-tolerance$tolerance && variant l0=10mm-tolerance$tolerance "" "" "" "$member"
@@ -61,6 +64,7 @@ want l0=10mm-tau0.02 && variant l0=10mm-tau0.02 "" "" 's/mixedTimeScale: 0.1 /mi
 flux='s/^endTime:.*/endTime: 4/; s/^writeInterval:.*/writeInterval: 0.05/'
 want flux && variant flux "" "$flux"
 want flux-standardDivergence && variant flux-standardDivergence "" "$flux" "$standard"
+want flux-noFilter && variant flux-noFilter "" "$flux" "$noFilter"
 for n in "${names[@]}"; do
     [[ " ${variants[*]} " == *" $n "* ]] || { echo "$(basename "$0"): no variant '$n' (the names are in the script)" >&2; exit 1; }
 done

@@ -192,30 +192,32 @@ done
 # form, the negative adjoint of the source's divergence: towards an orthogonal projection), the mixed
 # source's MPS divergence in place of the corrected one (-standardDivergence: the tutorial until
 # session 15), the least-squares Laplacian in the PPE and the viscosity, solved by GMRES
-# (-leastSquares; -leastSquares-defect0 with the report), the velocity filter of the least-squares
-# Laplacian over the fluid at nu_f [m^2/s] (-filterNU: -filter1e-3 ...; session 16)
+# (-leastSquares; -leastSquares-defect0 with the report), the tutorial's velocity filter at another
+# nu_f [m^2/s] (-filterNU: -filter1e-4 ...), or without it (-noFilter: the tutorial until session 16)
 emptyCell() { echo "s/^  beta: 0.97/  beta: 0.97\\n  dirichlet: emptyCell\\n  cellSize: $1/"; }
 standardDivergence='s/^  divergence: corrected .*/  divergence: standard/'
 defect() { echo "s/^  clipNegativePressure: true/  defectCorrections: $1\\n  clipNegativePressure: true/"; }
 correctVelocity='s/^  coefficient: 0.1 /  correctVelocity: true\n  coefficient: 0.1 /'
 leastSquares='s/^  laplacian: 3.1$/  laplacian: 3.1\nlaplacian:\n  type: leastSquares/'
 gmres='s/^    solver: CG .*/    solver: GMRES/'
-filter() { echo "s/^  laplacian: 3.1$/  laplacian: 3.1\\nvelocityFilter:\\n  type: leastSquaresLaplacian\\n  viscosity: $1/"; }
+filter() { echo "s/^  viscosity: 1e-3 .*/  viscosity: $1/"; }
+noFilter='/^velocityFilter:/,/^  viscosity:/d'
 for prefix in "" stillWater-; do
     a=$([ -z "$prefix" ] && echo 0.02 || echo 0)
-    for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0 -pairSum -negativePressureKept -defect0 -defect1 -defect2 -defect4 -pairSum-defect2 -standardDivergence -leastSquares -leastSquares-defect0 -filter1e-4 -filter3e-4 -filter1e-3 -filter3e-3; do
+    for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0 -pairSum -negativePressureKept -defect0 -defect1 -defect2 -defect4 -pairSum-defect2 -standardDivergence -leastSquares -leastSquares-defect0 -filter1e-4 -filter3e-4 -filter3e-3 -noFilter; do
         for velocity in "" -correctVelocity; do
             solver=""
             case $option in
                 "") edit="" ;;
                 -leastSquares) edit=$leastSquares solver=$gmres ;;
                 -filter*) edit=$(filter "${option#-filter}") ;;
+                -noFilter) edit=$noFilter ;;
                 -leastSquares-defect*) edit="$leastSquares; $(defect "${option#-leastSquares-defect}")" solver=$gmres ;;
                 -release*) edit="s/^  beta: 0.97/  beta: 0.97\\n  release: ${option#-release}/" ;;
                 -pairSum) edit="s/^  type: corrected .*/  type: pairSum/" ;;
                 -negativePressureKept) edit="s/clipNegativePressure: true/clipNegativePressure: false/" ;;
                 -pairSum-defect*) edit="s/^  type: corrected .*/  type: pairSum/; $(defect "${option#-pairSum-defect}")" ;;
-                -standardDivergence) edit=$standardDivergence ;;
+                -standardDivergence) edit="$standardDivergence; $noFilter" ;;
                 -defect*) edit=$(defect "${option#-defect}") ;;
                 -emptyCell) edit=$(emptyCell 1.0) ;;
                 *) edit=$(emptyCell "${option#-emptyCell}") ;;
@@ -236,8 +238,13 @@ done
 # The same physics to the solver's tolerance: how far one run's loss a period is from another's
 # (the PPE tolerances of benchmarks/flumeEnsemble.sh's members)
 # (and of the tutorial's scheme with the MPS divergence in the mixed source, as until session 15)
-for scheme in "" -standardDivergence; do
-    edit=$([ -z "$scheme" ] || echo "$standardDivergence")
+# (and without the velocity filter, as until session 16; -standardDivergence is without it too)
+for scheme in "" -standardDivergence -noFilter; do
+    case $scheme in
+        "") edit="" ;;
+        -standardDivergence) edit="$standardDivergence; $noFilter" ;;
+        *) edit=$noFilter ;;
+    esac
     for prefix in "" stillWater-; do
         a=$([ -z "$prefix" ] && echo 0.02 || echo 0)
         for tolerance in 0.8e-8 1.25e-8; do
