@@ -22,15 +22,6 @@ namespace
 
 const dictionary noEntries = dictionary::parse("", "system/mpsSchemes");
 
-particles disorderedLattice(int nx, int ny, scalar l0, scalar amplitude, unsigned seed)
-{
-    particles p = test::squareLattice(nx, ny, l0);
-    std::mt19937 random(seed);
-    std::uniform_real_distribution<scalar> offset(-amplitude * l0, amplitude * l0);
-    for (vector& x : p.position) x += vector(offset(random), offset(random));
-    return p;
-}
-
 //- Largest relative error of the Laplacian of phi = 1 + 2x - y + 3x^2 - 4xy + 5y^2 (lap = 16) over
 //  the particles at least `margin` l0 inside an nx x ny block, and the number of them
 std::pair<double, int> quadraticFieldError(const particles& p, const kernel::discretisation& disc,
@@ -68,7 +59,7 @@ TEST(leastSquaresLaplacian, quadraticFieldIsExactOnDisorderedStencils)
     const laplacianModels::standard standard(noEntries, disc);
     for (const double amplitude : {0.1, 0.2})
     {
-        const particles p = disorderedLattice(18, 16, l0, amplitude, 5);
+        const particles p = test::disorderedLattice(18, 16, l0, amplitude, 5);
         const auto [error, counted] = quadraticFieldError(p, disc, leastSquares, 18, 16, 4);
         EXPECT_GT(counted, 50);
         EXPECT_LT(error, 1e-9) << "perturbation " << amplitude << " l0";
@@ -85,7 +76,7 @@ TEST(leastSquaresLaplacian, quadraticFieldIsExactOnTruncatedStencils)
     // one-sided fit: see everyRowKeepsAPositiveDiagonal), and is off.
     const double l0 = 0.01;
     const kernel::discretisation disc(l0, 2.1, 2.1, 3.1);
-    const particles p = disorderedLattice(14, 12, l0, 0.15, 3);
+    const particles p = test::disorderedLattice(14, 12, l0, 0.15, 3);
     const laplacianModels::leastSquares leastSquares(noEntries, disc);
     const auto [error, counted] = quadraticFieldError(p, disc, leastSquares, 14, 12, 1);
     EXPECT_EQ(counted, 12 * 10);

@@ -305,6 +305,7 @@ TEST(projection, defectCorrectionsTakeOutTheDivergenceOneSolveLeaves)
     // The least-squares Laplacian (exact for a quadratic on these stencils) is nearer the divergence
     // of the corrected gradient: one solve leaves less.
     const projected leastSquares = project("  defectCorrections: 0\n", "leastSquares");
+    EXPECT_LT(leastSquares.defect.left[0], report.defect.left[0]);
     std::cout << "least-squares Laplacian: <div u*> " << leastSquares.defect.start << " 1/s; left "
               << leastSquares.defect.left[0] << "\n";
 

@@ -27,16 +27,6 @@ namespace
 
 const dictionary noEntries = dictionary::parse("", "system/mpsSchemes");
 
-//- A lattice whose particles are moved by up to `amplitude` l0 in each direction at random
-particles disorderedLattice(int nx, int ny, scalar l0, scalar amplitude, unsigned seed)
-{
-    particles p = test::squareLattice(nx, ny, l0);
-    std::mt19937 random(seed);
-    std::uniform_real_distribution<scalar> offset(-amplitude * l0, amplitude * l0);
-    for (vector& x : p.position) x += vector(offset(random), offset(random));
-    return p;
-}
-
 //- Largest error of the gradient of phi = 2 + slope.x over the particles at least `margin` l0
 //  inside the block (margin 0: all of them), and the number of them
 template <class Gradient>
@@ -72,7 +62,7 @@ TEST(correctedGradient, linearFieldIsExactOnDisorderedStencils)
     const pressureGradients::plain plain(noEntries, disc);
     for (const double amplitude : {0.1, 0.2})
     {
-        const particles p = disorderedLattice(16, 14, l0, amplitude, 7);
+        const particles p = test::disorderedLattice(16, 14, l0, amplitude, 7);
         const auto [error, counted] = linearFieldError(p, disc, corrected, 16, 14, 3);
         EXPECT_GT(counted, 50);
         EXPECT_LT(error, 1e-10) << "perturbation " << amplitude << " l0";
@@ -86,7 +76,7 @@ TEST(correctedGradient, linearFieldIsExactOnTruncatedStencils)
     // Every particle of the block, its edges and corners included (half and quarter stencils).
     const double l0 = 0.01;
     const kernel::discretisation disc(l0, 2.1, 2.1, 3.1);
-    const particles p = disorderedLattice(12, 10, l0, 0.15, 3);
+    const particles p = test::disorderedLattice(12, 10, l0, 0.15, 3);
     const auto [error, counted] = linearFieldError(p, disc, pressureGradients::corrected(noEntries, disc), 12, 10, 0);
     EXPECT_EQ(counted, 120);
     EXPECT_LT(error, 1e-10);
@@ -156,7 +146,7 @@ TEST(shifting, movesADisplacedParticleBackAndLeavesTheLatticeAlone)
 TEST(shifting, doesNotMoveTheFreeSurfaceOrTheParticlesAtRest)
 {
     const double l0 = 0.01;
-    particles p = disorderedLattice(10, 8, l0, 0.2, 11);
+    particles p = test::disorderedLattice(10, 8, l0, 0.2, 11);
     p.freeSurface.assign(p.size(), 0);
     for (std::size_t k = 0; k < p.size(); ++k)
     {
@@ -190,7 +180,7 @@ TEST(correctedDivergence, linearFieldIsExactOnDisorderedAndTruncatedStencils)
     // corners included); the MPS divergence is off at the edges by about half.
     const double l0 = 0.01;
     const kernel::discretisation disc(l0, 2.1, 2.1, 3.1);
-    const particles p = disorderedLattice(12, 10, l0, 0.15, 5);
+    const particles p = test::disorderedLattice(12, 10, l0, 0.15, 5);
     Eigen::Matrix2d A;
     A << 2.0, 0.7, -0.4, -0.5;
     std::vector<vector> u(p.size());
@@ -233,7 +223,7 @@ TEST(shifting, movesNothingBeforeTheFirstPressureStep)
     // No particle is flagged free surface before the first pressure step; a shift then would pull
     // the surface particles out of the water.
     const double l0 = 0.01;
-    particles p = disorderedLattice(10, 8, l0, 0.2, 13);
+    particles p = test::disorderedLattice(10, 8, l0, 0.2, 13);
     p.freeSurface.assign(p.size(), 0);
     for (vector& u : p.velocity) u = vector(0.2, 0.0);
     const std::vector<vector> before = p.position;
@@ -402,7 +392,7 @@ TEST(shifting, reportsTheSumOfItsShifts)
 {
     // The energy ledger's displacement is the sum of what the positions moved.
     const double l0 = 0.01;
-    particles p = disorderedLattice(10, 8, l0, 0.2, 17);
+    particles p = test::disorderedLattice(10, 8, l0, 0.2, 17);
     p.freeSurface.assign(p.size(), 0);
     for (std::size_t k = 70; k < 80; ++k) p.freeSurface[k] = 1;
     const std::vector<vector> before = p.position;
@@ -472,7 +462,7 @@ TEST(shifting, movesNothingNextToAMovingWall)
 TEST(shifting, correctVelocityGivesTheLinearFlowAtTheShiftedPosition)
 {
     const double l0 = 0.01;
-    particles p = disorderedLattice(14, 14, l0, 0.15, 5);
+    particles p = test::disorderedLattice(14, 14, l0, 0.15, 5);
     p.freeSurface.assign(p.size(), 0);
     p.freeSurface[0] = 1;
     const auto flow = [](const vector& x) { return vector(0.1 + 3.0 * x.y(), -2.0 * x.x()); };

@@ -20,12 +20,10 @@ namespace
 const double l0 = 0.01, dt = 1e-3;
 const kernel::discretisation disc(l0, 2.1, 2.1, 3.1);
 
-particles disorderedLattice(int nx, int ny, scalar amplitude, unsigned seed)
+//- No particle on the free surface
+particles disorderedBlock(int nx, int ny, scalar amplitude, unsigned seed)
 {
-    particles p = test::squareLattice(nx, ny, l0);
-    std::mt19937 random(seed);
-    std::uniform_real_distribution<scalar> offset(-amplitude * l0, amplitude * l0);
-    for (vector& x : p.position) x += vector(offset(random), offset(random));
+    particles p = test::disorderedLattice(nx, ny, l0, amplitude, seed);
     p.freeSurface.assign(p.size(), 0);
     return p;
 }
@@ -49,7 +47,7 @@ std::vector<vector> changeOf(const particles& p)
 TEST(leastSquaresLaplacianFilter, leavesAPotentialFlowAlone)
 {
     // u = grad(x^2 - y^2 + x^3 - 3 x y^2): quadratic and harmonic, so lap u = 0; the fit is exact
-    particles p = disorderedLattice(18, 16, 0.2, 11);
+    particles p = disorderedBlock(18, 16, 0.2, 11);
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         const scalar x = p.position[i].x(), y = p.position[i].y();
@@ -65,12 +63,24 @@ TEST(leastSquaresLaplacianFilter, leavesAPotentialFlowAlone)
         acted += column > 0 && column < 17 && row > 0 && row < 15;
     }
     EXPECT_LT(largest, 1e-12);
-    EXPECT_GT(acted, 150);
+    // The same particles with u = (y^2, x^2), lap u = (2, 2): the filter acts where it fits, with
+    // du = dt nu_f (2, 2) exactly, and nowhere else.
+    for (std::size_t i = 0; i < p.size(); ++i)
+        p.velocity[i] = vector(p.position[i].y() * p.position[i].y(), p.position[i].x() * p.position[i].x());
+    const std::vector<vector> quadratic = changeOf(p);
+    int exact = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (quadratic[i] == vector::Zero()) continue;
+        EXPECT_LT((quadratic[i] - vector(2e-6, 2e-6)).norm(), 1e-14) << "particle " << i;
+        ++exact;
+    }
+    EXPECT_GE(exact, acted);
 }
 
 TEST(leastSquaresLaplacianFilter, takesTheEnergyOutOfParticleScaleNoise)
 {
-    particles p = disorderedLattice(18, 16, 0.15, 5);
+    particles p = disorderedBlock(18, 16, 0.15, 5);
     std::mt19937 random(3);
     std::uniform_real_distribution<scalar> noise(-0.01, 0.01);
     for (vector& u : p.velocity) u = vector(noise(random), noise(random));

@@ -31,6 +31,7 @@ void mpsSolver::predictor()
         // With absorption r* moves after it, in its own pass.
         const bool predict = predicted && !absorption_;
         // The filter's change, from the start-of-step velocities, and the kinetic energy it puts in
+        // (counted as if it acted before gravity, viscosity and surface tension)
         std::vector<vector> filterChange;
         stepFilterEnergy_ = 0.0;
         if (velocityFilter_)

@@ -20,9 +20,11 @@ std::vector<mpsSolver::deltaTLimit> mpsSolver::stabilityLimits(const timeControl
                                                                scalar aMax) const
 {
     const scalar inf = std::numeric_limits<scalar>::infinity();
+    // Both explicit diffusions of the velocity: water's viscosity and the velocity filter's
+    const scalar viscosity = props_.nu + (velocityFilter_ ? velocityFilter_->viscosity() : 0.0);
     return {
         {uMax > 0.0 ? control.maxCo * disc_.l0 / uMax : inf, "Courant"},
-        {props_.nu > 0.0 ? 0.2 * disc_.l0 * disc_.l0 / props_.nu : inf, "viscous"},
+        {viscosity > 0.0 ? 0.2 * disc_.l0 * disc_.l0 / viscosity : inf, "viscous"},
         {surfaceTension_ ? surfaceTension_->capillaryDeltaT(props_.rho) : inf, "capillary"},
         {accelerationLimit(control, aMax), "acceleration"},
     };

@@ -13,7 +13,8 @@ Description
     with the Laplacian <lap p>_i = sum_j a_ij (p_j - p_i) of the case's
     Laplacian model, alpha the compressibility [1/Pa] and b_i the source. A Dirichlet particle
     has the row p_i = 0, and its neighbours carry its coupling on their
-    diagonal only, so the matrix stays symmetric positive definite. Dirichlet
+    diagonal only, so the matrix stays symmetric positive definite with a
+    symmetric Laplacian (laplacianModel::symmetric; leastSquares is not). Dirichlet
     rows keep the system the same size from step to step while the particles
     keep their order, which lets the solver reuse its preconditioner.
 

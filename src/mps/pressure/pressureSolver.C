@@ -150,8 +150,9 @@ struct pressureSolver::impl
     std::shared_ptr<entryPool> entries = std::make_shared<entryPool>();
 
     // Reuse of the preconditioner across solves whose rows are the same particles. M was built
-    // from an earlier matrix; it is still a fixed symmetric positive definite operator, so the
-    // Krylov method converges with it, only in more iterations as the matrix drifts away.
+    // from an earlier matrix; it is still a fixed operator (symmetric positive definite for a
+    // symmetric Laplacian), so the Krylov method converges with it, only in more iterations as
+    // the matrix drifts away.
     int reuseMaxSteps = 0;
     double reuseIterationGrowth = 1.5;
     Teuchos::RCP<const mapType> map;

@@ -30,7 +30,8 @@ Description
                                     # the iterations of the solve it was built for
 
     A kept preconditioner was built from an earlier matrix: it is still a fixed
-    symmetric positive definite operator, so CG converges with it; a solve that
+    operator (symmetric positive definite for a symmetric Laplacian), so the
+    Krylov method converges with it; a solve that
     fails with it is repeated once with a new one. A Krylov breakdown with a
     new preconditioner throws std::runtime_error naming it. The rows stay the same while
     the particles keep their order (see poissonSystem).

@@ -20,18 +20,11 @@ scalar viscosityOf(const dictionary& dict)
     return nu;
 }
 
-scalar conditionLimitOf(const dictionary& dict)
-{
-    const scalar limit = dict.getOrDefault<double>("conditionLimit", 0.2);
-    if (!(limit > 0.0 && limit < 1.0))
-        dict.fail("conditionLimit", "keyword 'conditionLimit': expected a value in (0, 1)");
-    return limit;
-}
-
 } // namespace
 
 leastSquaresLaplacian::leastSquaresLaplacian(const dictionary& dict, const kernel::discretisation& disc)
-    : viscosity_(viscosityOf(dict)), fit_(disc.reLaplacian, disc.l0, conditionLimitOf(dict))
+    : viscosity_(viscosityOf(dict)),
+      fit_(disc.reLaplacian, disc.l0, laplacianModels::leastSquaresFit::conditionLimitEntry(dict))
 {
 }
 

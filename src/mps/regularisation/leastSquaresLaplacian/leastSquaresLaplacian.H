@@ -18,10 +18,12 @@ Description
     there (a wall's velocity in the fit would damp the wave by nu_f's Stokes
     layer). Where the fit fails (a stencil cut by the free surface or a wall
     to half or less: the layer next to either) and on free-surface particles
-    it does nothing.
+    it does nothing. The free-surface flags are those of the last pressure
+    step (none in a run's first step).
 
     The filter is explicit: nu_f dt / l0^2 must stay well under 0.1 (0.01 at
-    nu_f = 1e-3 m^2/s, dt = 1e-3 s, l0 = 0.01 m).
+    nu_f = 1e-3 m^2/s, dt = 1e-3 s, l0 = 0.01 m); the viscous time-step limit
+    (0.2 l0^2 / nu) takes nu_f with water's nu.
 
     Usage (system/mpsSchemes)
         velocityFilter:
@@ -45,6 +47,7 @@ public:
     void velocityChange(const particles& p, const neighbourList& list, scalar dt,
                         std::vector<vector>& du) const override;
 
+    scalar viscosity() const override { return viscosity_; }
     std::string description() const override;
 
 private:

@@ -46,6 +46,9 @@ public:
     virtual void velocityChange(const particles& p, const neighbourList& list, scalar dt,
                                 std::vector<vector>& du) const = 0;
 
+    //- The viscosity the filter acts with [m^2/s] (the viscous time-step limit takes it)
+    virtual scalar viscosity() const = 0;
+
     virtual std::string description() const = 0;
 };
 

@@ -49,15 +49,15 @@ scalar smallestEigenvalue(const basisMatrix& m)
     return eigen.eigenvalues()(0);
 }
 
-double conditionLimitOf(const dictionary& dict)
+} // namespace
+
+scalar leastSquaresFit::conditionLimitEntry(const dictionary& dict)
 {
-    const double limit = dict.getOrDefault<double>("conditionLimit", 0.2);
+    const scalar limit = dict.getOrDefault<double>("conditionLimit", 0.2);
     if (!(limit > 0.0 && limit < 1.0))
         dict.fail("conditionLimit", "keyword 'conditionLimit': expected a value in (0, 1)");
     return limit;
 }
-
-} // namespace
 
 leastSquaresFit::leastSquaresFit(scalar radius, scalar l0, scalar conditionLimit)
     : radius_(radius), conditionLimit_(conditionLimit)
@@ -121,7 +121,7 @@ bool leastSquaresFit::coefficients(const particles& p, std::span<const std::int3
 }
 
 leastSquares::leastSquares(const dictionary& dict, const kernel::discretisation& disc)
-    : fit_(disc.reLaplacian, disc.l0, conditionLimitOf(dict)),
+    : fit_(disc.reLaplacian, disc.l0, leastSquaresFit::conditionLimitEntry(dict)),
       standardCoefficient_(2.0 * nDim / (disc.laplacian.lambda * disc.laplacian.n0))
 {
 }

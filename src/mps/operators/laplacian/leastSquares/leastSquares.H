@@ -14,7 +14,7 @@ Description
         a_ij = w_ij e^T M_i^-1 q(r_ij),
 
     e the vector that picks 2/re^2 times each r_a^2 / re^2 coefficient (the
-    fit's second derivatives). Where the smaller eigenvalue of M_i is under
+    fit's second derivatives). Where the smallest eigenvalue of M_i is under
     conditionLimit times the lattice's (a stencil cut by the free surface or
     a wall to a half or less: the outermost layer of a block), or where the
     fit's coefficients sum to zero or less (a one-sided fit that would take
@@ -53,10 +53,13 @@ public:
 
     scalar radius() const { return radius_; }
 
+    //- The `conditionLimit` entry of a model's dictionary (default 0.2), checked to be in (0, 1)
+    static scalar conditionLimitEntry(const dictionary& dict);
+
 private:
     scalar radius_;
     scalar conditionLimit_;
-    //- The smaller eigenvalue of M on the lattice
+    //- The smallest eigenvalue of M on the lattice
     scalar latticeEigenvalue_;
 };
 
