@@ -86,31 +86,36 @@ bool leastSquaresFit::coefficients(const particles& p, std::span<const std::int3
                                    bool withWalls, scalar* a) const
 {
     const scalar re2 = radius_ * radius_;
-    // j enters the fit: it carries a value and lies within the radius
-    auto couples = [&](std::size_t k, vector& rij)
-    {
-        const particleType type = p.type[neighbours[k]];
-        rij = p.position[neighbours[k]] - p.position[i];
-        const scalar r2 = rij.squaredNorm();
-        return (type == particleType::fluid || (withWalls && type == particleType::wall)) && r2 < re2 && r2 > 0.0;
-    };
-    vector rij;
+    // Each neighbour's basis q(r_ij) and weight w_ij, once; the weight is zero for one that does not
+    // enter the fit (it carries no value, or it lies outside the radius)
+    thread_local std::vector<basisVector> q;
+    thread_local std::vector<scalar> w;
+    q.resize(neighbours.size());
+    w.assign(neighbours.size(), 0.0);
     basisMatrix moment = basisMatrix::Zero();
     for (std::size_t k = 0; k < neighbours.size(); ++k)
     {
         a[k] = 0.0;
-        if (!couples(k, rij)) continue;
-        const basisVector q = basis(rij, radius_);
-        moment.noalias() += fitWeight(rij.norm(), radius_) * q * q.transpose();
+        const particleType type = p.type[neighbours[k]];
+        const vector rij = p.position[neighbours[k]] - p.position[i];
+        const scalar r2 = rij.squaredNorm();
+        if (!((type == particleType::fluid || (withWalls && type == particleType::wall)) && r2 < re2 && r2 > 0.0))
+            continue;
+        q[k] = basis(rij, radius_);
+        w[k] = fitWeight(std::sqrt(r2), radius_);
+        moment.noalias() += w[k] * q[k] * q[k].transpose();
     }
-    if (smallestEigenvalue(moment) < conditionLimit_ * latticeEigenvalue_) return false;
+    // The smallest eigenvalue of M is at least the limit where M - limit I is positive definite: a
+    // Cholesky factorisation tells, without the eigenvalues
+    const basisMatrix shifted = moment - conditionLimit_ * latticeEigenvalue_ * basisMatrix::Identity();
+    if (shifted.llt().info() != Eigen::Success) return false;
     // M is symmetric, so e^T M^-1 q = (M^-1 e)^T q
     const basisVector row = moment.ldlt().solve(laplacianSelector(radius_));
     scalar diagonal = 0.0;
     for (std::size_t k = 0; k < neighbours.size(); ++k)
     {
-        if (!couples(k, rij)) continue;
-        a[k] = fitWeight(rij.norm(), radius_) * row.dot(basis(rij, radius_));
+        if (w[k] == 0.0) continue;
+        a[k] = w[k] * row.dot(q[k]);
         diagonal += a[k];
     }
     // A one-sided fit can weigh the far side negative as a whole: a PPE row would lose its
