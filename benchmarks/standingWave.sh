@@ -204,7 +204,7 @@ filter() { echo "s/^  viscosity: 1e-3 .*/  viscosity: $1/"; }
 noFilter='/^velocityFilter:/,/^  viscosity:/d'
 for prefix in "" stillWater-; do
     a=$([ -z "$prefix" ] && echo 0.02 || echo 0)
-    for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0 -pairSum -negativePressureKept -defect0 -defect1 -defect2 -defect4 -pairSum-defect2 -standardDivergence -leastSquares -leastSquares-defect0 -filter1e-4 -filter3e-4 -filter3e-3 -noFilter; do
+    for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0 -pairSum -negativePressureKept -defect0 -defect1 -defect2 -defect4 -pairSum-defect2 -standardDivergence -leastSquares -leastSquares-defect0 -filter1e-4 -filter3e-4 -filter3e-3 -noFilter -beta0.90 -inward -shift0.05 -shift0.2; do
         for velocity in "" -correctVelocity; do
             solver=""
             case $option in
@@ -212,6 +212,9 @@ for prefix in "" stillWater-; do
                 -leastSquares) edit=$leastSquares solver=$gmres ;;
                 -filter*) edit=$(filter "${option#-filter}") ;;
                 -noFilter) edit=$noFilter ;;
+                -beta0.90) edit="s/^  beta: 0.97/  beta: 0.90/" ;;
+                -inward) edit="s/^  surface: fixed /  surface: inward /" ;;
+                -shift*) edit="s/^  coefficient: 0.1 /  coefficient: ${option#-shift} /" ;;
                 -leastSquares-defect*) edit="$leastSquares; $(defect "${option#-leastSquares-defect}")" solver=$gmres ;;
                 -release*) edit="s/^  beta: 0.97/  beta: 0.97\\n  release: ${option#-release}/" ;;
                 -pairSum) edit="s/^  type: corrected .*/  type: pairSum/" ;;

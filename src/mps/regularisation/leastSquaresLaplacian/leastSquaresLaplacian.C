@@ -31,21 +31,14 @@ leastSquaresLaplacian::leastSquaresLaplacian(const dictionary& dict, const kerne
 void leastSquaresLaplacian::velocityChange(const particles& p, const neighbourList& list, scalar dt,
                                            std::vector<vector>& du) const
 {
-    du.assign(p.size(), vector::Zero());
+    sumOverRows(p, list, p.velocity, du,
+                [&](std::size_t i, std::span<const std::int32_t> neighbours, scalar* a)
+                {
+                    if (p.type[i] != particleType::fluid || p.freeSurface[i]) return false;
+                    return fit_.coefficients(p, neighbours, i, false, a);
+                });
     const scalar factor = dt * viscosity_;
-    forEachParticle(p.size(),
-                    [&](std::size_t i)
-                    {
-                        if (p.type[i] != particleType::fluid || p.freeSurface[i]) return;
-                        const auto neighbours = list.neighbours(i);
-                        thread_local std::vector<scalar> a;
-                        a.resize(neighbours.size());
-                        if (!fit_.coefficients(p, neighbours, i, false, a.data())) return;
-                        vector lap = vector::Zero();
-                        for (std::size_t k = 0; k < neighbours.size(); ++k)
-                            if (a[k] != 0.0) lap += a[k] * (p.velocity[neighbours[k]] - p.velocity[i]);
-                        du[i] = factor * lap;
-                    });
+    for (vector& change : du) change *= factor;
 }
 
 std::string leastSquaresLaplacian::description() const

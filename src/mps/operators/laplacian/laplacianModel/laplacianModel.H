@@ -108,9 +108,40 @@ private:
              std::vector<Value>& result) const;
 };
 
+//- result_i = sum_j a_ij (phi_j - phi_i) with the coefficients of a row that rowCoefficients(i,
+//  neighbours, a) writes into a (room for all of i's neighbours); zero where it returns false. For
+//  the models whose coefficients are not c w(r_ij) and the velocity filter.
+template <class Value, class RowCoefficients>
+void sumOverRows(const particles& p, const neighbourList& list, const std::vector<Value>& phi,
+                 std::vector<Value>& result, const RowCoefficients& rowCoefficients);
+
 } // namespace mps
 
 #include "core/parallel.H"
+
+template <class Value, class RowCoefficients>
+void mps::sumOverRows(const particles& p, const neighbourList& list, const std::vector<Value>& phi,
+                      std::vector<Value>& result, const RowCoefficients& rowCoefficients)
+{
+    Value zero;
+    if constexpr (std::is_same_v<Value, scalar>)
+        zero = 0.0;
+    else
+        zero = Value::Zero();
+    result.assign(p.size(), zero);
+    forEachParticle(p.size(),
+                    [&](std::size_t i)
+                    {
+                        const auto neighbours = list.neighbours(i);
+                        thread_local std::vector<scalar> a;
+                        a.resize(neighbours.size());
+                        if (!rowCoefficients(i, neighbours, a.data())) return;
+                        Value total = zero;
+                        for (std::size_t k = 0; k < neighbours.size(); ++k)
+                            if (a[k] != 0.0) total += a[k] * (phi[neighbours[k]] - phi[i]);
+                        result[i] = total;
+                    });
+}
 
 template <class Model>
 template <class Value>

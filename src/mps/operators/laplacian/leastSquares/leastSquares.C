@@ -126,24 +126,14 @@ bool leastSquaresFit::coefficients(const particles& p, std::span<const std::int3
 }
 
 leastSquares::leastSquares(const dictionary& dict, const kernel::discretisation& disc)
-    : fit_(disc.reLaplacian, disc.l0, leastSquaresFit::conditionLimitEntry(dict)),
-      standardCoefficient_(2.0 * nDim / (disc.laplacian.lambda * disc.laplacian.n0))
+    : fit_(disc.reLaplacian, disc.l0, leastSquaresFit::conditionLimitEntry(dict)), standard_(dict, disc)
 {
 }
 
 void leastSquares::pairCoefficients(const particles& p, std::span<const std::int32_t> neighbours, std::size_t i,
                                     scalar* a) const
 {
-    if (fit_.coefficients(p, neighbours, i, true, a)) return;
-    const scalar re2 = fit_.radius() * fit_.radius();
-    for (std::size_t k = 0; k < neighbours.size(); ++k)
-    {
-        const std::int32_t j = neighbours[k];
-        const scalar r2 = (p.position[j] - p.position[i]).squaredNorm();
-        a[k] = p.type[j] == particleType::dummy || !(r2 < re2) || r2 == 0.0
-                   ? 0.0
-                   : standardCoefficient_ * kernel::weight(std::sqrt(r2), fit_.radius());
-    }
+    if (!fit_.coefficients(p, neighbours, i, true, a)) standard_.pairCoefficients(p, neighbours, i, a);
 }
 
 void leastSquares::apply(const particles& p, const neighbourList& list, const std::vector<scalar>& phi,
@@ -162,25 +152,13 @@ template <class Value>
 void leastSquares::sum(const particles& p, const neighbourList& list, const std::vector<Value>& phi,
                        std::vector<Value>& result) const
 {
-    Value zero;
-    if constexpr (std::is_same_v<Value, scalar>)
-        zero = 0.0;
-    else
-        zero = Value::Zero();
-    result.assign(p.size(), zero);
-    forEachParticle(p.size(),
-                    [&](std::size_t i)
-                    {
-                        if (p.type[i] == particleType::dummy) return;
-                        const auto neighbours = list.neighbours(i);
-                        thread_local std::vector<scalar> a;
-                        a.resize(neighbours.size());
-                        pairCoefficients(p, neighbours, i, a.data());
-                        Value total = zero;
-                        for (std::size_t k = 0; k < neighbours.size(); ++k)
-                            if (a[k] != 0.0) total += a[k] * (phi[neighbours[k]] - phi[i]);
-                        result[i] = total;
-                    });
+    sumOverRows(p, list, phi, result,
+                [&](std::size_t i, std::span<const std::int32_t> neighbours, scalar* a)
+                {
+                    if (p.type[i] == particleType::dummy) return false;
+                    pairCoefficients(p, neighbours, i, a);
+                    return true;
+                });
 }
 
 } // namespace mps::laplacianModels

@@ -33,6 +33,7 @@ Description
 #pragma once
 
 #include "operators/laplacian/laplacianModel/laplacianModel.H"
+#include "operators/laplacian/standard/standard.H"
 
 namespace mps::laplacianModels
 {
@@ -86,8 +87,8 @@ private:
              std::vector<Value>& result) const;
 
     leastSquaresFit fit_;
-    //- The standard model's 2D / (lambda n0), for the rows the fit does not take
-    scalar standardCoefficient_;
+    //- The rows the fit does not take
+    standard standard_;
 };
 
 } // namespace mps::laplacianModels
