@@ -30,7 +30,7 @@ variant()  # NAME SED_ON_particleDict SED_ON_controlDict [SED_ON_mpsSchemes [SED
             s/max: \[5.6, 1.0\]/max: [3.3, 1.0]/' "$dir/system/particleDict"
     sed -i 's/start: 4.0 /start: 1.7 /; s/end: 5.5 /end: 3.2 /' "$dir/constant/waveProperties"
     sed -i 's/^endTime:.*/endTime: 7/; s/^writeInterval:.*/writeInterval: 1/;
-            s/x: \[1.0, 2.42, 3.03, 4.5\].*/x: [0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.3, 1.4]/' \
+            s/^    x: \[.*/    x: [0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.3, 1.4]/' \
         "$dir/system/controlDict"
     [ -z "$2" ] || sed -i "$2" "$dir/system/particleDict"
     [ -z "$3" ] || sed -i "$3" "$dir/system/controlDict"

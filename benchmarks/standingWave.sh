@@ -41,7 +41,7 @@ domain: {{min: [-0.1, -0.1], max: [1.3, 0.8]}}
 PY
     local gauges; gauges=$(/usr/bin/python3 -c "print(', '.join('%.3f' % (0.025 + 0.05 * i) for i in range(24)))")
     sed -i "s/^endTime:.*/endTime: 6/; s/^writeInterval:.*/writeInterval: 3/;
-            s/x: \[1.0, 2.42, 3.03, 4.5\].*/x: [$gauges]/" "$dir/system/controlDict"
+            s/^    x: \[.*/    x: [$gauges]/" "$dir/system/controlDict"
     printf '  energy:\n    type: energy\n    byClass: true\n    writeControl: timeStep\n    writeInterval: 10\n' \
         >> "$dir/system/controlDict"
     [ -z "$3" ] || sed -i "$3" "$dir/system/mpsSchemes"

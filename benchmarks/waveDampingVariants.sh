@@ -22,7 +22,7 @@ variant()  # NAME SED_ON_mpsSchemes SED_ON_controlDict SED_ON_particleDict
     sed -i 's/start: 4.0 /start: 1.7 /; s/end: 5.5 /end: 3.2 /; s/rampTime: 2.0/rampTime: 1.0/' \
         "$dir/constant/waveProperties"
     sed -i 's/^endTime:.*/endTime: 4.5/; s/^writeInterval:.*/writeInterval: 1.5/;
-            s/x: \[1.0, 2.42, 3.03, 4.5\]/x: [0.3, 0.6, 0.9, 1.2, 1.5]/' "$dir/system/controlDict"
+            s/^    x: \[.*/    x: [0.3, 0.6, 0.9, 1.2, 1.5]/' "$dir/system/controlDict"
     [ -z "$2" ] || sed -i "$2" "$dir/system/mpsSchemes"
     [ -z "$3" ] || sed -i "$3" "$dir/system/controlDict"
     [ -z "$4" ] || sed -i "$4" "$dir/system/particleDict"

@@ -1,9 +1,9 @@
-// Regular waves at a gauge against their target: wave height and period, two ways.
+// Regular waves at a gauge against their target: wave height and period, three ways.
 //
 //     waveHeight CASE GAUGE_X START END H T [maxHeightError=0.10] [maxPeriodError=0.02] [MEASURE]
 //
 // Reads postProcessing/<name>/0/surfaceHeight.dat of the first waveGauges function object that has
-// a gauge at x = GAUGE_X, over [START, END] s, and prints both measures; MEASURE says which one is
+// a gauge at x = GAUGE_X, over [START, END] s, and prints every measure; MEASURE says which one is
 // asserted:
 // - zeroUpCrossing (the default): the mean level is subtracted; a wave runs from one up-crossing to
 //   the next, with a hysteresis of H/10 so that particle-scale jitter makes no crossings. Its height
@@ -12,17 +12,26 @@
 // - firstHarmonic: a least-squares fit of c + sum_n a_n cos(n w t) + b_n sin(n w t), n = 1..3, with
 //   w the one that fits best (the period); the height is H1 = 2 |(a_1, b_1)|, what linear
 //   wave-maker theory predicts (doc/waves.md).
+// - incidentWave: the same fit at every gauge of the file within half a wavelength of GAUGE_X (the
+//   linear wavelength at T and the gauges' mean depth), with the one period that fits them all
+//   best; then their first harmonics Z(x) (eta = Re Z e^{iwt}) are fitted by a linear wave going
+//   each way, A_I e^{-ikx} + A_R e^{ikx}, k from the dispersion relation at that period (the
+//   least-squares method of Mansard & Funke 1980). The height is the incident wave's, 2 |A_I|: a
+//   wave reflected from the far end, which makes a gauge's H1 rise and fall along the flume, and
+//   the particle-scale noise of one gauge leave it.
 // Exits 1 when the height is off H by more than maxHeightError, or the period off T by more than
 // maxPeriodError.
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -30,18 +39,23 @@ namespace fs = std::filesystem;
 
 namespace
 {
+constexpr int harmonics = 3;
+
+// The mean and the first three harmonics of the period fitted to each record (the columns of
+// records, all sampled at t)
 struct harmonicFit
 {
-    double firstHarmonicHeight, residualRms;
+    Eigen::MatrixXd coefficients; // (1 + 2 harmonics) x records: c, a_1, b_1, a_2, ...
+    double residualRms;           // over all records
+    // eta = Re(Z e^{iwt}) for the first harmonic of record r
+    std::complex<double> firstHarmonic(Eigen::Index r) const { return {coefficients(1, r), -coefficients(2, r)}; }
+    double firstHarmonicHeight(Eigen::Index r = 0) const { return 2.0 * std::abs(firstHarmonic(r)); }
 };
 
-// The fit of the mean and the first three harmonics of the period to the record.
-harmonicFit fitHarmonics(const std::vector<double>& t, const std::vector<double>& eta, double period)
+harmonicFit fitHarmonics(const std::vector<double>& t, const Eigen::MatrixXd& records, double period)
 {
-    constexpr int harmonics = 3;
     const double w = 2.0 * M_PI / period;
     Eigen::MatrixXd A(t.size(), 1 + 2 * harmonics);
-    Eigen::VectorXd b(t.size());
     for (std::size_t k = 0; k < t.size(); ++k)
     {
         A(k, 0) = 1.0;
@@ -50,17 +64,18 @@ harmonicFit fitHarmonics(const std::vector<double>& t, const std::vector<double>
             A(k, 2 * n - 1) = std::cos(n * w * t[k]);
             A(k, 2 * n) = std::sin(n * w * t[k]);
         }
-        b(k) = eta[k];
     }
-    const Eigen::VectorXd c = A.colPivHouseholderQr().solve(b);
-    return {2.0 * std::hypot(c(1), c(2)), std::sqrt((A * c - b).squaredNorm() / t.size())};
+    harmonicFit fit;
+    fit.coefficients = A.colPivHouseholderQr().solve(records);
+    fit.residualRms = std::sqrt((A * fit.coefficients - records).squaredNorm() / records.size());
+    return fit;
 }
 
-// The period in [lo, hi] whose harmonics fit the record best: a scan, then a golden-section search
+// The period in [lo, hi] whose harmonics fit the records best: a scan, then a golden-section search
 // about the best point of it.
-double bestFitPeriod(const std::vector<double>& t, const std::vector<double>& eta, double lo, double hi)
+double bestFitPeriod(const std::vector<double>& t, const Eigen::MatrixXd& records, double lo, double hi)
 {
-    const auto misfit = [&](double T) { return fitHarmonics(t, eta, T).residualRms; };
+    const auto misfit = [&](double T) { return fitHarmonics(t, records, T).residualRms; };
     constexpr int samples = 81;
     double best = lo, bestMisfit = misfit(lo);
     for (int i = 1; i < samples; ++i)
@@ -90,6 +105,133 @@ double bestFitPeriod(const std::vector<double>& t, const std::vector<double>& et
     }
     return 0.5 * (a + d);
 }
+
+// k of w^2 = g k tanh(k h), by Newton's method from the deep-water root
+double wavenumber(double period, double depth)
+{
+    constexpr double g = 9.81;
+    const double w = 2.0 * M_PI / period;
+    double k = std::max(w * w / g, w / std::sqrt(g * depth));
+    for (int i = 0; i < 50; ++i)
+    {
+        const double th = std::tanh(k * depth);
+        const double f = g * k * th - w * w, df = g * th + g * k * depth * (1.0 - th * th);
+        k -= f / df;
+    }
+    return k;
+}
+
+// The records of one waveGauges file, over a time window
+struct gaugeRecords
+{
+    fs::path file;
+    std::vector<double> x;              // each gauge's position [m]
+    std::vector<double> t;              // the samples' times in the window [s]
+    std::vector<std::vector<double>> y; // y[gauge][sample]: the surface height [m]
+};
+
+// The first surfaceHeight.dat under CASE/postProcessing with a gauge at x = gaugeX; its file is
+// empty if there is none.
+gaugeRecords readGauges(const fs::path& caseDir, double gaugeX, double start, double end)
+{
+    for (const auto& dir : fs::directory_iterator(caseDir / "postProcessing"))
+    {
+        gaugeRecords g;
+        const fs::path file = dir.path() / "0" / "surfaceHeight.dat";
+        if (!fs::exists(file)) continue;
+        std::ifstream in(file);
+        std::string line;
+        // The header names the columns "y(x = X m) [m]"
+        while (std::getline(in, line))
+        {
+            if (line.rfind("# Time", 0) == 0)
+            {
+                std::istringstream h(line.substr(2));
+                std::string cell;
+                for (int c = 0; std::getline(h, cell, '\t'); ++c)
+                    if (const auto p = cell.find("x = "); c > 0 && p != std::string::npos)
+                        g.x.push_back(std::stod(cell.substr(p + 4)));
+                g.y.resize(g.x.size());
+                continue;
+            }
+            if (line.empty() || line[0] == '#' || g.x.empty()) continue;
+            std::istringstream row(line);
+            std::vector<double> v;
+            for (std::string cell; row >> cell;) v.push_back(std::stod(cell));
+            if (v.size() == g.x.size() + 1 && v[0] >= start && v[0] <= end)
+            {
+                g.t.push_back(v[0]);
+                for (std::size_t c = 0; c < g.x.size(); ++c) g.y[c].push_back(v[c + 1]);
+            }
+        }
+        if (std::any_of(g.x.begin(), g.x.end(), [&](double x) { return std::abs(x - gaugeX) < 1e-9; }))
+        {
+            g.file = file;
+            return g;
+        }
+    }
+    return {};
+}
+
+Eigen::MatrixXd asMatrix(const std::vector<std::vector<double>>& columns)
+{
+    Eigen::MatrixXd m(columns.front().size(), columns.size());
+    for (std::size_t c = 0; c < columns.size(); ++c)
+        m.col(c) = Eigen::Map<const Eigen::VectorXd>(columns[c].data(), columns[c].size());
+    return m;
+}
+
+// The incident and reflected first harmonics along the gauges within half a wavelength of gaugeX
+struct incidentWaveFit
+{
+    std::size_t gauges;
+    double xMin, xMax, depth, period, wavenumber, incidentHeight, reflectedHeight;
+};
+
+incidentWaveFit fitIncidentWave(const gaugeRecords& g, double gaugeX, double targetT)
+{
+    std::vector<std::size_t> array;
+    double depth = 0.0;
+    for (std::size_t c = 0; c < g.x.size(); ++c)
+        for (const double y : g.y[c]) depth += y / (g.t.size() * g.x.size());
+    const double halfLength = M_PI / wavenumber(targetT, depth);
+    std::vector<std::vector<double>> columns;
+    std::vector<double> x;
+    for (std::size_t c = 0; c < g.x.size(); ++c)
+        if (std::abs(g.x[c] - gaugeX) <= halfLength)
+        {
+            columns.push_back(g.y[c]);
+            x.push_back(g.x[c]);
+        }
+    if (x.size() < 3)
+        throw std::runtime_error("the incident wave takes at least 3 gauges within half a wavelength ("
+                                 + std::to_string(halfLength) + " m) of x = " + std::to_string(gaugeX) + " m, found "
+                                 + std::to_string(x.size()));
+    const Eigen::MatrixXd records = asMatrix(columns);
+    incidentWaveFit f{x.size(),
+                      *std::min_element(x.begin(), x.end()),
+                      *std::max_element(x.begin(), x.end()),
+                      records.mean(),
+                      0.0,
+                      0.0,
+                      0.0,
+                      0.0};
+    f.period = bestFitPeriod(g.t, records, 0.8 * targetT, 1.2 * targetT);
+    f.wavenumber = wavenumber(f.period, f.depth);
+    const harmonicFit fit = fitHarmonics(g.t, records, f.period);
+    Eigen::MatrixXcd A(x.size(), 2);
+    Eigen::VectorXcd Z(x.size());
+    for (std::size_t c = 0; c < x.size(); ++c)
+    {
+        A(c, 0) = std::polar(1.0, -f.wavenumber * x[c]);
+        A(c, 1) = std::polar(1.0, f.wavenumber * x[c]);
+        Z(c) = fit.firstHarmonic(Eigen::Index(c));
+    }
+    const Eigen::VectorXcd waves = A.colPivHouseholderQr().solve(Z);
+    f.incidentHeight = 2.0 * std::abs(waves(0));
+    f.reflectedHeight = 2.0 * std::abs(waves(1));
+    return f;
+}
 } // namespace
 
 int main(int argc, char* argv[])
@@ -98,7 +240,7 @@ try
     if (argc < 7)
     {
         std::cerr << "Usage: waveHeight CASE GAUGE_X START END H T [maxHeightError=0.10] [maxPeriodError=0.02] "
-                     "[zeroUpCrossing|firstHarmonic]\n";
+                     "[zeroUpCrossing|firstHarmonic|incidentWave]\n";
         return 2;
     }
     const fs::path caseDir = argv[1];
@@ -107,68 +249,34 @@ try
     const double maxHeightError = argc > 7 ? std::stod(argv[7]) : 0.10;
     const double maxPeriodError = argc > 8 ? std::stod(argv[8]) : 0.02;
     const std::string measure = argc > 9 ? argv[9] : "zeroUpCrossing";
-    if (measure != "zeroUpCrossing" && measure != "firstHarmonic")
+    if (measure != "zeroUpCrossing" && measure != "firstHarmonic" && measure != "incidentWave")
     {
-        std::cerr << "waveHeight: unknown measure '" << measure << "' (expected zeroUpCrossing or firstHarmonic)\n";
+        std::cerr << "waveHeight: unknown measure '" << measure
+                  << "' (expected zeroUpCrossing, firstHarmonic or incidentWave)\n";
         return 2;
     }
 
-    // Find the gauge column in a surfaceHeight.dat: the header names "y(x = X m) [m]".
-    std::vector<double> t, eta;
-    bool found = false;
-    for (const auto& dir : fs::directory_iterator(caseDir / "postProcessing"))
-    {
-        const fs::path file = dir.path() / "0" / "surfaceHeight.dat";
-        if (!fs::exists(file)) continue;
-        std::ifstream in(file);
-        std::string line;
-        int column = -1;
-        while (std::getline(in, line))
-        {
-            if (line.rfind("# Time", 0) == 0)
-            {
-                std::istringstream h(line.substr(2));
-                std::string cell;
-                for (int c = 0; std::getline(h, cell, '\t'); ++c)
-                {
-                    const auto p = cell.find("x = ");
-                    if (p != std::string::npos && std::abs(std::stod(cell.substr(p + 4)) - gaugeX) < 1e-9) column = c;
-                }
-                continue;
-            }
-            if (line.empty() || line[0] == '#' || column < 0) continue;
-            std::istringstream row(line);
-            std::vector<double> v;
-            for (std::string cell; row >> cell;) v.push_back(std::stod(cell));
-            if (int(v.size()) > column && v[0] >= start && v[0] <= end)
-            {
-                t.push_back(v[0]);
-                eta.push_back(v[column]);
-            }
-        }
-        if (column >= 0)
-        {
-            found = true;
-            std::cout << "gauge x = " << gaugeX << " m in " << file.string() << ", " << t.size() << " samples in ["
-                      << start << ", " << end << "] s\n";
-            break;
-        }
-    }
-    if (!found || t.size() < 10)
+    const gaugeRecords gauges = readGauges(caseDir, gaugeX, start, end);
+    if (gauges.file.empty() || gauges.t.size() < 10)
     {
         std::cerr << "waveHeight: no gauge at x = " << gaugeX << " with samples in the window\n";
         return 2;
     }
-    double mean = 0.0;
-    for (double& e : eta)
-    {
-        if (!std::isfinite(e))
+    for (const auto& y : gauges.y)
+        if (!std::all_of(y.begin(), y.end(), [](double v) { return std::isfinite(v); }))
         {
-            std::cerr << "waveHeight: the gauge was dry in the window\n";
+            std::cerr << "waveHeight: a gauge was dry in the window\n";
             return 1;
         }
-        mean += e / eta.size();
-    }
+    const std::size_t column =
+        std::find_if(gauges.x.begin(), gauges.x.end(), [&](double x) { return std::abs(x - gaugeX) < 1e-9; })
+        - gauges.x.begin();
+    const std::vector<double>& t = gauges.t;
+    std::vector<double> eta = gauges.y[column];
+    std::cout << "gauge x = " << gaugeX << " m in " << gauges.file.string() << ", " << t.size() << " samples in ["
+              << start << ", " << end << "] s\n";
+    double mean = 0.0;
+    for (const double e : eta) mean += e / eta.size();
     for (double& e : eta) e -= mean;
 
     const double band = 0.1 * targetH;
@@ -197,7 +305,7 @@ try
     {
         // The fit needs no crossings; the zero up-crossing measure needs two waves
         std::cerr << "waveHeight: fewer than two waves in the window by zero up-crossing\n";
-        if (!byHarmonic) return 1;
+        if (measure == "zeroUpCrossing") return 1;
     }
     else
     {
@@ -212,16 +320,32 @@ try
                   << " s (target " << targetT << ", " << 100 * errT << " %), mean level " << mean << " m\n";
     }
 
-    const double fittedT = bestFitPeriod(t, eta, 0.8 * targetT, 1.2 * targetT);
-    const harmonicFit fit = fitHarmonics(t, eta, fittedT);
-    const double errH1 = (fit.firstHarmonicHeight - targetH) / targetH, errFittedT = (fittedT - targetT) / targetT;
-    std::cout << std::setprecision(4) << "first harmonic: H1 " << fit.firstHarmonicHeight << " m (" << 100 * errH1
+    const Eigen::MatrixXd record = Eigen::Map<const Eigen::VectorXd>(eta.data(), eta.size());
+    const double fittedT = bestFitPeriod(t, record, 0.8 * targetT, 1.2 * targetT);
+    const harmonicFit fit = fitHarmonics(t, record, fittedT);
+    const double errH1 = (fit.firstHarmonicHeight() - targetH) / targetH, errFittedT = (fittedT - targetT) / targetT;
+    std::cout << std::setprecision(4) << "first harmonic: H1 " << fit.firstHarmonicHeight() << " m (" << 100 * errH1
               << " %) at the period "
               << "that fits best, " << fittedT << " s (" << 100 * errFittedT << " %); H1 at the target period "
-              << fitHarmonics(t, eta, targetT).firstHarmonicHeight << " m; rms of what the fit leaves "
+              << fitHarmonics(t, record, targetT).firstHarmonicHeight() << " m; rms of what the fit leaves "
               << fit.residualRms << " m\n";
 
-    const double heightError = byHarmonic ? errH1 : errH, periodError = byHarmonic ? errFittedT : errT;
+    double errIncident = 0.0, errArrayT = 0.0;
+    if (measure == "incidentWave")
+    {
+        const incidentWaveFit w = fitIncidentWave(gauges, gaugeX, targetT);
+        errIncident = (w.incidentHeight - targetH) / targetH;
+        errArrayT = (w.period - targetT) / targetT;
+        std::cout << std::setprecision(4) << "incident wave (" << w.gauges << " gauges, x from " << w.xMin << " to "
+                  << w.xMax << " m, mean depth " << w.depth << " m): H_I " << w.incidentHeight << " m ("
+                  << 100 * errIncident << " %), H_R " << w.reflectedHeight << " m (R "
+                  << w.reflectedHeight / w.incidentHeight << ") at the period that fits them best, " << w.period
+                  << " s (" << 100 * errArrayT << " %), k " << w.wavenumber << " 1/m\n";
+    }
+
+    const bool byArray = measure == "incidentWave";
+    const double heightError = byArray ? errIncident : byHarmonic ? errH1 : errH;
+    const double periodError = byArray ? errArrayT : byHarmonic ? errFittedT : errT;
     const bool ok = std::abs(heightError) <= maxHeightError && std::abs(periodError) <= maxPeriodError;
     std::cout << (ok ? "PASS" : "FAIL") << " (" << measure << "): height within " << 100 * maxHeightError
               << " %, period within " << 100 * maxPeriodError << " %\n";
