@@ -49,7 +49,17 @@ add_test(NAME unit.waveHeight.zeroUpCrossingHoldsHarmonics
   COMMAND waveHeight ${CMAKE_CURRENT_SOURCE_DIR}/data/waveHeight 2 5 8 0.04 1.0 0.10 0.02 zeroUpCrossing)
 set_tests_properties(unit.waveHeight.fittedPeriod PROPERTIES PASS_REGULAR_EXPRESSION "H1 0.04 m .*\\(-2.9[0-9]* %\\); H1.*FAIL \\(firstHarmonic\\)")
 set_tests_properties(unit.waveHeight.zeroUpCrossingHoldsHarmonics PROPERTIES PASS_REGULAR_EXPRESSION "mean height 0.046[0-9]* m.*FAIL \\(zeroUpCrossing\\)")
+# ... and on an incident wave with a reflected one of R = 0.3 in phase at x = 2.42 m (test/data/incidentWave,
+# nine gauges, H_I = 0.04 m, T = 1 s, a bound second harmonic): the gauge array finds the incident
+# height to 0.1 %, where the one gauge's first harmonic is 30 % high.
+add_test(NAME unit.waveHeight.incidentWave
+  COMMAND waveHeight ${CMAKE_CURRENT_SOURCE_DIR}/data/incidentWave 2.42 1 5 0.04 1.0 0.001 0.001 incidentWave)
+add_test(NAME unit.waveHeight.reflectionMisleadsOneGauge
+  COMMAND waveHeight ${CMAKE_CURRENT_SOURCE_DIR}/data/incidentWave 2.42 1 5 0.04 1.0 0.05 0.02 firstHarmonic)
+set_tests_properties(unit.waveHeight.incidentWave PROPERTIES PASS_REGULAR_EXPRESSION "H_R 0.012[0-9]* m \\(R 0.3[0-9]*\\).*PASS \\(incidentWave\\)")
+set_tests_properties(unit.waveHeight.reflectionMisleadsOneGauge PROPERTIES PASS_REGULAR_EXPRESSION "H1 0.052 m \\(30 %\\).*FAIL \\(firstHarmonic\\)")
 set_tests_properties(unit.waveHeight.firstHarmonic unit.waveHeight.fittedPeriod unit.waveHeight.zeroUpCrossingHoldsHarmonics
+  unit.waveHeight.incidentWave unit.waveHeight.reflectionMisleadsOneGauge
   PROPERTIES LABELS unit)
 
 set(tutorials ${PROJECT_SOURCE_DIR}/tutorials)
@@ -105,14 +115,15 @@ tutorial_test(squareDropletNoTension squareDroplet keepsSquare OVERRIDES mpsSche
   COMMAND droplet keepsSquare ${runs}/squareDropletNoTension 1.75e-3 0.25)
 
 # Waves (doc/waves.md): the breakwater's overtopping to t = 5 s (both variants, with the figures),
-# water leaving an open domain; and, label `validation` (about ten minutes on one core, not in the
+# water leaving an open domain; and, label `validation` (about 17 minutes on one core, not in the
 # default ./Alltest), the flume against linear wave-maker theory 2 and 2.5 wavelengths out: the
-# first harmonic's height within 5 %, the period that fits best within 2 %. (A zero up-crossing
-# height over the two waves of [5, 8] s also holds the harmonics of a first-order paddle and
-# differs from it by up to 20 %; the checker prints it too.)
+# incident wave's height over the gauges within half a wavelength within 5 %, the period that fits
+# them best within 2 %, over the five waves of [7, 12] s (by linear theory, the ramp's front has
+# passed both gauges by 7 s). The checker prints the one gauge's first harmonic and zero up-crossing
+# height too.
 tutorial_test(waveFlume waveFlume waveHeight2L
-  COMMAND waveHeight ${runs}/waveFlume 2.42 5.0 8.0 0.04 1.0 0.05 0.02 firstHarmonic)
-regression_test(waveFlume.waveHeight2.5L waveHeight ${runs}/waveFlume 3.03 5.0 8.0 0.04 1.0 0.05 0.02 firstHarmonic)
+  COMMAND waveHeight ${runs}/waveFlume 2.42 7.0 12.0 0.04 1.0 0.05 0.02 incidentWave)
+regression_test(waveFlume.waveHeight2.5L waveHeight ${runs}/waveFlume 3.03 7.0 12.0 0.04 1.0 0.05 0.02 incidentWave)
 set_tests_properties(regression.waveFlume.waveHeight2.5L PROPERTIES FIXTURES_REQUIRED waveFlume)
 set_tests_properties(regression.waveFlume.run regression.waveFlume.waveHeight2L regression.waveFlume.waveHeight2.5L
   PROPERTIES LABELS "regression;validation")
