@@ -204,7 +204,7 @@ filter() { echo "s/^  viscosity: 1e-3 .*/  viscosity: $1/"; }
 noFilter='/^velocityFilter:/,/^  viscosity:/d'
 for prefix in "" stillWater-; do
     a=$([ -z "$prefix" ] && echo 0.02 || echo 0)
-    for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0 -pairSum -negativePressureKept -defect0 -defect1 -defect2 -defect4 -pairSum-defect2 -standardDivergence -leastSquares -leastSquares-defect0 -filter1e-4 -filter3e-4 -filter3e-3 -noFilter -beta0.90 -inward -shift0.05 -shift0.2; do
+    for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0 -pairSum -negativePressureKept -defect0 -defect1 -defect2 -defect4 -pairSum-defect2 -standardDivergence -leastSquares -leastSquares-defect0 -filter1e-4 -filter3e-4 -filter2e-3 -filter3e-3 -noFilter -beta0.90 -inward -shift0.05 -shift0.2; do
         for velocity in "" -correctVelocity; do
             solver=""
             case $option in
@@ -241,11 +241,13 @@ done
 # The same physics to the solver's tolerance: how far one run's loss a period is from another's
 # (the PPE tolerances of benchmarks/flumeEnsemble.sh's members)
 # (and of the tutorial's scheme with the MPS divergence in the mixed source, as until session 15)
-# (and without the velocity filter, as until session 16; -standardDivergence is without it too)
-for scheme in "" -standardDivergence -noFilter; do
+# (and without the velocity filter, as until session 16; -standardDivergence is without it too;
+# and with the filter at another nu_f)
+for scheme in "" -standardDivergence -noFilter -filter2e-3 -filter3e-3; do
     case $scheme in
         "") edit="" ;;
         -standardDivergence) edit="$standardDivergence; $noFilter" ;;
+        -filter*) edit=$(filter "${scheme#-filter}") ;;
         *) edit=$noFilter ;;
     esac
     for prefix in "" stillWater-; do

@@ -181,32 +181,39 @@ Eigen::MatrixXd asMatrix(const std::vector<std::vector<double>>& columns)
     return m;
 }
 
-// The incident and reflected first harmonics along the gauges within half a wavelength of gaugeX
+// The gauges within half a wavelength of gaugeX: the linear wavelength at the target period and
+// the mean level of the gauge at gaugeX (the surface height over a flat bed is the depth)
+std::vector<std::size_t> gaugeRow(const gaugeRecords& g, std::size_t column, double targetT)
+{
+    double depth = 0.0;
+    for (const double y : g.y[column]) depth += y / g.y[column].size();
+    const double halfLength = M_PI / wavenumber(targetT, depth);
+    std::vector<std::size_t> row;
+    for (std::size_t c = 0; c < g.x.size(); ++c)
+        if (std::abs(g.x[c] - g.x[column]) <= halfLength) row.push_back(c);
+    if (row.size() < 3)
+        throw std::runtime_error("the incident wave takes at least 3 gauges within half a wavelength ("
+                                 + std::to_string(halfLength) + " m) of x = " + std::to_string(g.x[column])
+                                 + " m, found " + std::to_string(row.size()));
+    return row;
+}
+
+// The incident and reflected first harmonics along a row of gauges
 struct incidentWaveFit
 {
     std::size_t gauges;
     double xMin, xMax, depth, period, wavenumber, incidentHeight, reflectedHeight;
 };
 
-incidentWaveFit fitIncidentWave(const gaugeRecords& g, double gaugeX, double targetT)
+incidentWaveFit fitIncidentWave(const gaugeRecords& g, const std::vector<std::size_t>& row, double targetT)
 {
-    std::vector<std::size_t> array;
-    double depth = 0.0;
-    for (std::size_t c = 0; c < g.x.size(); ++c)
-        for (const double y : g.y[c]) depth += y / (g.t.size() * g.x.size());
-    const double halfLength = M_PI / wavenumber(targetT, depth);
     std::vector<std::vector<double>> columns;
     std::vector<double> x;
-    for (std::size_t c = 0; c < g.x.size(); ++c)
-        if (std::abs(g.x[c] - gaugeX) <= halfLength)
-        {
-            columns.push_back(g.y[c]);
-            x.push_back(g.x[c]);
-        }
-    if (x.size() < 3)
-        throw std::runtime_error("the incident wave takes at least 3 gauges within half a wavelength ("
-                                 + std::to_string(halfLength) + " m) of x = " + std::to_string(gaugeX) + " m, found "
-                                 + std::to_string(x.size()));
+    for (const std::size_t c : row)
+    {
+        columns.push_back(g.y[c]);
+        x.push_back(g.x[c]);
+    }
     const Eigen::MatrixXd records = asMatrix(columns);
     incidentWaveFit f{x.size(),
                       *std::min_element(x.begin(), x.end()),
@@ -262,15 +269,25 @@ try
         std::cerr << "waveHeight: no gauge at x = " << gaugeX << " with samples in the window\n";
         return 2;
     }
-    for (const auto& y : gauges.y)
-        if (!std::all_of(y.begin(), y.end(), [](double v) { return std::isfinite(v); }))
-        {
-            std::cerr << "waveHeight: a gauge was dry in the window\n";
-            return 1;
-        }
     const std::size_t column =
         std::find_if(gauges.x.begin(), gauges.x.end(), [&](double x) { return std::abs(x - gaugeX) < 1e-9; })
         - gauges.x.begin();
+    // The gauges the measure reads must have been wet all through the window
+    const auto dry = [&](std::size_t c)
+    { return !std::all_of(gauges.y[c].begin(), gauges.y[c].end(), [](double v) { return std::isfinite(v); }); };
+    if (dry(column))
+    {
+        std::cerr << "waveHeight: the gauge was dry in the window\n";
+        return 1;
+    }
+    const std::vector<std::size_t> row =
+        measure == "incidentWave" ? gaugeRow(gauges, column, targetT) : std::vector<std::size_t>{};
+    for (const std::size_t c : row)
+        if (dry(c))
+        {
+            std::cerr << "waveHeight: the gauge at x = " << gauges.x[c] << " m was dry in the window\n";
+            return 1;
+        }
     const std::vector<double>& t = gauges.t;
     std::vector<double> eta = gauges.y[column];
     std::cout << "gauge x = " << gaugeX << " m in " << gauges.file.string() << ", " << t.size() << " samples in ["
@@ -333,7 +350,7 @@ try
     double errIncident = 0.0, errArrayT = 0.0;
     if (measure == "incidentWave")
     {
-        const incidentWaveFit w = fitIncidentWave(gauges, gaugeX, targetT);
+        const incidentWaveFit w = fitIncidentWave(gauges, row, targetT);
         errIncident = (w.incidentHeight - targetH) / targetH;
         errArrayT = (w.period - targetT) / targetT;
         std::cout << std::setprecision(4) << "incident wave (" << w.gauges << " gauges, x from " << w.xMin << " to "
