@@ -118,12 +118,13 @@ tutorial_test(squareDropletNoTension squareDroplet keepsSquare OVERRIDES mpsSche
 # water leaving an open domain; and, label `validation` (about 17 minutes on one core, not in the
 # default ./Alltest), the flume against linear wave-maker theory 2 and 2.5 wavelengths out: the
 # incident wave's height over the gauges within half a wavelength within 5 %, the period that fits
-# them best within 2 %, over the five waves of [7, 12] s (by linear theory, the ramp's front has
-# passed both gauges by 7 s). The checker prints the one gauge's first harmonic and zero up-crossing
-# height too.
+# them best within 1 %, over the five waves of [7, 12] s (by linear theory, the ramp's front has
+# passed both gauges by 7 s). The period was asserted within 2 % until session 17; three runs of
+# the tutorial fit it within 0.15 % (doc/waves.md). The checker prints the one gauge's first
+# harmonic and zero up-crossing height too.
 tutorial_test(waveFlume waveFlume waveHeight2L
-  COMMAND waveHeight ${runs}/waveFlume 2.42 7.0 12.0 0.04 1.0 0.05 0.02 incidentWave)
-regression_test(waveFlume.waveHeight2.5L waveHeight ${runs}/waveFlume 3.03 7.0 12.0 0.04 1.0 0.05 0.02 incidentWave)
+  COMMAND waveHeight ${runs}/waveFlume 2.42 7.0 12.0 0.04 1.0 0.05 0.01 incidentWave)
+regression_test(waveFlume.waveHeight2.5L waveHeight ${runs}/waveFlume 3.03 7.0 12.0 0.04 1.0 0.05 0.01 incidentWave)
 set_tests_properties(regression.waveFlume.waveHeight2.5L PROPERTIES FIXTURES_REQUIRED waveFlume)
 set_tests_properties(regression.waveFlume.run regression.waveFlume.waveHeight2L regression.waveFlume.waveHeight2.5L
   PROPERTIES LABELS "regression;validation")

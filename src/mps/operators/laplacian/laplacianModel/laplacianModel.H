@@ -33,7 +33,6 @@ Description
 #include <memory>
 #include <span>
 #include <string>
-#include <type_traits>
 #include <vector>
 
 namespace mps
@@ -123,11 +122,7 @@ template <class Value, class RowCoefficients>
 void mps::sumOverRows(const particles& p, const neighbourList& list, const std::vector<Value>& phi,
                       std::vector<Value>& result, const RowCoefficients& rowCoefficients)
 {
-    Value zero;
-    if constexpr (std::is_same_v<Value, scalar>)
-        zero = 0.0;
-    else
-        zero = Value::Zero();
+    const Value zero = zeroOf<Value>();
     result.assign(p.size(), zero);
     forEachParticle(p.size(),
                     [&](std::size_t i)
@@ -149,11 +144,7 @@ void mps::pairwiseLaplacian<Model>::sum(const particles& p, const neighbourList&
                                         std::vector<Value>& result) const
 {
     const Model& model = static_cast<const Model&>(*this);
-    Value zero;
-    if constexpr (std::is_same_v<Value, scalar>)
-        zero = 0.0;
-    else
-        zero = Value::Zero();
+    const Value zero = zeroOf<Value>();
     result.assign(p.size(), zero);
     // c sum_j w_ij (phi_j - phi_i): the coefficient outside the sum, as the matrix has it
     const scalar c = model.coefficient();
