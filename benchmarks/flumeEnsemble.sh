@@ -11,7 +11,7 @@
 # SED, if given, edits each member's system/mpsSchemes: another scheme on the same flume, e.g.
 # '/^velocityFilter:/,/^  viscosity:/d' (no velocity filter: the tutorial of session 15), with
 # 's/^  divergence: corrected .*/  divergence: standard/' too (the tutorial until session 15).
-# A member takes about 17 minutes on one core. FIRST_MEMBER skips the members before it (their
+# A member takes about 20 minutes on one core. FIRST_MEMBER skips the members before it (their
 # cases are kept in WORK_DIR and read again, whatever SED they were run with). Until session 17 the
 # tutorial ran to 8 s with four gauges, and this script read [5, 8] s.
 set -euo pipefail

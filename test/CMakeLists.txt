@@ -115,7 +115,7 @@ tutorial_test(squareDropletNoTension squareDroplet keepsSquare OVERRIDES mpsSche
   COMMAND droplet keepsSquare ${runs}/squareDropletNoTension 1.75e-3 0.25)
 
 # Waves (doc/waves.md): the breakwater's overtopping to t = 5 s (both variants, with the figures),
-# water leaving an open domain; and, label `validation` (about 17 minutes on one core, not in the
+# water leaving an open domain; and, label `validation` (about 20 minutes on one core, not in the
 # default ./Alltest), the flume against linear wave-maker theory 2 and 2.5 wavelengths out: the
 # incident wave's height over the gauges within half a wavelength within 5 %, the period that fits
 # them best within 1 %, over the five waves of [7, 12] s (by linear theory, the ramp's front has
