@@ -8,12 +8,18 @@ r = (1 - cos(pi t / RAMP)) / 2 up to RAMP and 1 after it, S the stroke that line
 theory gives for H = 0.04 m, T = 1 s on h = 0.2 m. Each frequency of X(t) makes the progressive
 wave of the piston's transfer function H/S(k h) (Dean & Dalrymple), which travels out with its own
 wavenumber: eta(x, t) = sum over w of H/S(k(w) h) i X(w) exp(i (w t - k(w) x)), by FFT; the
-evanescent modes of the near field are left out (they have decayed by 1 m). At each gauge X and
-window the record is analysed as build/test/waveHeight does (the mean and three harmonics at the
-period that fits best): the first harmonic H1 against H and the fitted period against T. What is
-off here is the ramp's front, not the model: the windows a test should not use (doc/waves.md).
+evanescent modes of the near field are left out (they have decayed by 1 m). The records go into
+a scratch case's postProcessing/gauges/0/surfaceHeight.dat, and build/test/waveHeight analyses
+each gauge X and window (its firstHarmonic measure: the mean and three harmonics at the period
+that fits best): the first harmonic H1 against H and the fitted period against T. What is off
+here is the ramp's front, not the model: the windows a test should not use (doc/waves.md).
 """
+import os
+import re
+import shutil
+import subprocess
 import sys
+import tempfile
 
 import numpy as np
 from scipy.optimize import brentq
@@ -45,22 +51,29 @@ k = np.array([wavenumber(v) for v in w])
 gain = np.array([transfer(v) if v > 0 else 0.0 for v in k])
 
 
-def fit(tt, eta, period):
-    columns = [np.ones_like(tt)]
-    for m in (1, 2, 3):
-        columns += [np.cos(m * 2 * np.pi / period * tt), np.sin(m * 2 * np.pi / period * tt)]
-    A = np.column_stack(columns)
-    c = np.linalg.lstsq(A, eta, rcond=None)[0]
-    return 2 * np.hypot(c[1], c[2]), np.sqrt(np.mean((A @ c - eta) ** 2))
-
+checker = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', 'build', 'test', 'waveHeight')
+if not os.access(checker, os.X_OK):
+    sys.exit(f'rampedPaddle.py: {checker} is not built (./Allwmake)')
+record = t <= max(b for _, b in windows) + 1.0
+eta = [np.fft.irfft(paddle * gain * 1j * np.exp(-1j * k * x), n)[record] for x in gauges]
+case = tempfile.mkdtemp(prefix='rampedPaddle')
+os.makedirs(os.path.join(case, 'postProcessing', 'gauges', '0'))
+with open(os.path.join(case, 'postProcessing', 'gauges', '0', 'surfaceHeight.dat'), 'w') as out:
+    out.write('# Linear theory of the ramped piston (benchmarks/rampedPaddle.py)\n')
+    out.write('# Time [s]\t' + '\t'.join(f'y(x = {x:g} m) [m]' for x in gauges) + '\n')
+    for j, tj in enumerate(t[record]):
+        out.write(f'{tj:.2f}\t' + '\t'.join(f'{h + e[j]:.9f}' for e in eta) + '\n')
 
 print(f'ramp {ramp} s, stroke {stroke:.4f} m; linear theory, H = {H} m, T = {T} s, h = {h} m')
 print('| gauge [m] | window [s] | H1 vs H | fitted period vs T |')
 print('|---:|---:|---:|---:|')
 for x in gauges:
-    eta = np.fft.irfft(paddle * gain * 1j * np.exp(-1j * k * x), n)
     for a, b in windows:
-        m = (t >= a - 1e-9) & (t <= b + 1e-9)
-        periods = np.linspace(0.8 * T, 1.2 * T, 4001)
-        best = periods[np.argmin([fit(t[m], eta[m], p)[1] for p in periods])]
-        print(f'| {x} | [{a:g}, {b:g}] | {100 * (fit(t[m], eta[m], best)[0] / H - 1):+.2f} % | {100 * (best / T - 1):+.2f} % |')
+        # The checker exits 1 when the figures are off its (here irrelevant) tolerances
+        text = subprocess.run([checker, case, f'{x:g}', f'{a:g}', f'{b:g}', f'{H:g}', f'{T:g}', '1', '1', 'firstHarmonic'],
+                              capture_output=True, text=True).stdout
+        m = re.search(r'H1 \S+ m \((\S+) %\) at the period that fits best, \S+ s \((\S+) %\)', text)
+        if not m:
+            sys.exit(f'rampedPaddle.py: no figure from the checker at x = {x}:\n{text}')
+        print(f'| {x} | [{a:g}, {b:g}] | {float(m.group(1)):+.2f} % | {float(m.group(2)):+.2f} % |')
+shutil.rmtree(case)
