@@ -1,6 +1,7 @@
 // The velocity filter of the least-squares Laplacian: it leaves a potential flow alone on
 // disordered stencils, takes the energy out of particle-scale noise, sets no condition at a wall,
-// does nothing on the free surface, and checks its entries.
+// does nothing on the free surface, and checks its entries; with slip walls it filters the layer
+// next to a wall without slowing a flow along it.
 #include "inputErrorOf.H"
 #include "io/dictionary.H"
 #include "neighbour/neighbourList.H"
@@ -33,13 +34,24 @@ velocityFilters::leastSquaresLaplacian filterOf(const std::string& entries = "vi
     return {dictionary::parse(entries, "system/mpsSchemes"), disc};
 }
 
-std::vector<vector> changeOf(const particles& p)
+std::vector<vector> changeOf(const particles& p, const std::string& entries = "viscosity: 1e-3\n")
 {
     neighbourList list;
     list.build(p.position, disc.largestRadius());
     std::vector<vector> du;
-    filterOf().velocityChange(p, list, dt, du);
+    filterOf(entries).velocityChange(p, list, dt, du);
     return du;
+}
+
+const std::string slipWalls = "viscosity: 1e-3\nwalls: slip\n";
+
+//- A square lattice nx by ny whose bottom three rows are wall, none on the free surface
+particles tankBottom(int nx, int ny)
+{
+    particles p = test::squareLattice(nx, ny, l0);
+    p.freeSurface.assign(p.size(), 0);
+    for (std::size_t i = 0; i < std::size_t(nx) * 3; ++i) p.type[i] = particleType::wall;
+    return p;
 }
 
 } // namespace
@@ -124,6 +136,60 @@ TEST(leastSquaresLaplacianFilter, setsNoConditionAtAWallAndSkipsTheSurface)
     }
 }
 
+TEST(leastSquaresLaplacianFilter, slipWallsFilterTheLayerNextToAWall)
+{
+    // Noise in the water over a bed: without the walls in the fit the first fluid row next to the
+    // bed is not filtered (its stencil is cut in half); with slip walls it is.
+    particles p = tankBottom(18, 14);
+    std::mt19937 random(7);
+    std::uniform_real_distribution<scalar> noise(-0.01, 0.01);
+    for (std::size_t i = 0; i < p.size(); ++i)
+        p.velocity[i] = p.type[i] == particleType::wall ? vector::Zero() : vector(noise(random), noise(random));
+    const std::vector<vector> none = changeOf(p), slip = changeOf(p, slipWalls);
+    scalar before = 0.0, afterNone = 0.0, afterSlip = 0.0;
+    for (std::size_t i = 18 * 3 + 2; i < 18 * 4 - 2; ++i) // the first fluid row, off the side edges
+    {
+        EXPECT_EQ(none[i], vector::Zero()) << "particle " << i;
+        before += p.velocity[i].squaredNorm();
+        afterNone += (p.velocity[i] + none[i]).squaredNorm();
+        afterSlip += (p.velocity[i] + slip[i]).squaredNorm();
+    }
+    EXPECT_EQ(afterNone, before);
+    EXPECT_LT(afterSlip, 0.99 * before);
+    // Wall particles are never changed
+    for (std::size_t i = 0; i < 18 * 3; ++i) EXPECT_EQ(slip[i], vector::Zero());
+}
+
+TEST(leastSquaresLaplacianFilter, slipWallsLeaveAFlowAlongAWallAlone)
+{
+    // A uniform flow along the bed and with the bed's own normal velocity (a bed moving up at
+    // 0.2 m/s): the mirror image of the water's velocity is the water's velocity, so nothing
+    // changes, but for the ends of the block, where the bed's particles lie on one side and the
+    // normal leans (as it does in a corner). A flow into a bed at rest is slowed in the layer next
+    // to it.
+    particles p = tankBottom(16, 12);
+    const vector bed(0.0, 0.2), water(0.3, 0.2);
+    for (std::size_t i = 0; i < p.size(); ++i) p.velocity[i] = p.type[i] == particleType::wall ? bed : water;
+    const std::vector<vector> du = changeOf(p, slipWalls);
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        const int column = int(i) % 16;
+        if (column >= 3 && column <= 12)
+        {
+            EXPECT_LT(du[i].norm(), 1e-14) << "particle " << i;
+        }
+    }
+
+    for (std::size_t i = 0; i < p.size(); ++i)
+        p.velocity[i] = p.type[i] == particleType::wall ? vector::Zero() : vector(0.3, -0.2);
+    const std::vector<vector> into = changeOf(p, slipWalls);
+    const std::size_t nextToBed = 16 * 3 + 8;
+    EXPECT_GT(into[nextToBed].y(), 0.0);
+    EXPECT_LT(std::abs(into[nextToBed].x()), 1e-14);
+    // Away from the walls' reach (the Laplacian radius) the flow is uniform: nothing
+    EXPECT_LT(into[16 * 7 + 8].norm(), 1e-14);
+}
+
 TEST(leastSquaresLaplacianFilter, checksItsEntries)
 {
     const std::string missing = test::inputErrorOf([] { filterOf(""); });
@@ -131,4 +197,7 @@ TEST(leastSquaresLaplacianFilter, checksItsEntries)
     const std::string negative = test::inputErrorOf([] { filterOf("viscosity: -1e-3\n"); });
     EXPECT_NE(negative.find("system/mpsSchemes:1:"), std::string::npos) << negative;
     EXPECT_NE(negative.find("expected a value > 0"), std::string::npos) << negative;
+    const std::string walls = test::inputErrorOf([] { filterOf("viscosity: 1e-3\nwalls: noSlip\n"); });
+    EXPECT_NE(walls.find("system/mpsSchemes:2:"), std::string::npos) << walls;
+    EXPECT_NE(walls.find("slip"), std::string::npos) << walls;
 }

@@ -24,27 +24,68 @@ scalar viscosityOf(const dictionary& dict)
 
 leastSquaresLaplacian::leastSquaresLaplacian(const dictionary& dict, const kernel::discretisation& disc)
     : viscosity_(viscosityOf(dict)),
-      fit_(disc.reLaplacian, disc.l0, laplacianModels::leastSquaresFit::conditionLimitEntry(dict))
+      fit_(disc.reLaplacian, disc.l0, laplacianModels::leastSquaresFit::conditionLimitEntry(dict)),
+      slipWalls_(dict.getChoice("walls", {"none", "slip"}, "none") == "slip")
 {
 }
 
 void leastSquaresLaplacian::velocityChange(const particles& p, const neighbourList& list, scalar dt,
                                            std::vector<vector>& du) const
 {
-    sumOverRows(p, list, p.velocity, du,
-                [&](std::size_t i, std::span<const std::int32_t> neighbours, scalar* a)
-                {
-                    if (p.type[i] != particleType::fluid || p.freeSurface[i]) return false;
-                    return fit_.coefficients(p, neighbours, i, false, a);
-                });
+    if (slipWalls_)
+        slipWallSum(p, list, du);
+    else
+        sumOverRows(p, list, p.velocity, du,
+                    [&](std::size_t i, std::span<const std::int32_t> neighbours, scalar* a)
+                    {
+                        if (p.type[i] != particleType::fluid || p.freeSurface[i]) return false;
+                        return fit_.coefficients(p, neighbours, i, false, a);
+                    });
     const scalar factor = dt * viscosity_;
     for (vector& change : du) change *= factor;
+}
+
+void leastSquaresLaplacian::slipWallSum(const particles& p, const neighbourList& list, std::vector<vector>& sum) const
+{
+    sum.assign(p.size(), vector::Zero());
+    forEachParticle(p.size(),
+                    [&](std::size_t i)
+                    {
+                        if (p.type[i] != particleType::fluid || p.freeSurface[i]) return;
+                        const auto neighbours = list.neighbours(i);
+                        thread_local std::vector<scalar> a;
+                        a.resize(neighbours.size());
+                        if (!fit_.coefficients(p, neighbours, i, true, a.data())) return;
+                        // The normal from the walls to i: the mean direction of the wall
+                        // neighbours, weighted as the fit weighs them
+                        vector normal = vector::Zero();
+                        for (std::size_t k = 0; k < neighbours.size(); ++k)
+                        {
+                            if (a[k] == 0.0 || p.type[neighbours[k]] != particleType::wall) continue;
+                            const vector fromWall = p.position[i] - p.position[neighbours[k]];
+                            normal += fit_.weight(fromWall.norm()) * fromWall.normalized();
+                        }
+                        if (normal != vector::Zero()) normal.normalize();
+                        vector total = vector::Zero();
+                        for (std::size_t k = 0; k < neighbours.size(); ++k)
+                        {
+                            if (a[k] == 0.0) continue;
+                            const std::int32_t j = neighbours[k];
+                            // u_j - u_i, at the mirrored velocity for a wall
+                            const vector difference =
+                                p.type[j] == particleType::wall
+                                    ? vector(-2.0 * (p.velocity[i] - p.velocity[j]).dot(normal) * normal)
+                                    : vector(p.velocity[j] - p.velocity[i]);
+                            total += a[k] * difference;
+                        }
+                        sum[i] = total;
+                    });
 }
 
 std::string leastSquaresLaplacian::description() const
 {
     std::ostringstream s;
-    s << "leastSquaresLaplacian (viscosity " << viscosity_ << " m^2/s)";
+    s << "leastSquaresLaplacian (viscosity " << viscosity_ << " m^2/s" << (slipWalls_ ? ", slip walls" : "") << ")";
     return s.str();
 }
 

@@ -13,13 +13,22 @@ Description
     quadratic u. The Laplacian of a potential flow's velocity is zero
     (lap grad phi = grad lap phi = 0), so a wave, exact to second order on
     any stencil, keeps its energy, while noise on the particle scale k ~ 1/l0
-    decays at a rate of about nu_f k^2. Wall particles take no part: the
-    filter sets no condition at a wall, so it makes no viscous boundary layer
-    there (a wall's velocity in the fit would damp the wave by nu_f's Stokes
-    layer). Where the fit fails (a stencil cut by the free surface or a wall
-    to half or less: the layer next to either) and on free-surface particles
-    it does nothing. The free-surface flags are those of the last pressure
-    step (none in a run's first step).
+    decays at a rate of about nu_f k^2. A wall's own velocity never enters
+    the fit: it would be a no-slip condition, whose Stokes layer damps the
+    wave. With `walls: none` (the default) wall particles take no part, so
+    the filter sets no condition at a wall; with `walls: slip` they enter
+    the fit with the mirror image of the particle's velocity,
+
+        u_j = u_i - 2 ((u_i - U_j) . n_i) n_i,
+
+    U_j the wall particle's velocity and n_i the unit normal from the walls
+    to particle i (the weighted mean of its wall neighbours' directions):
+    zero shear stress and no flow through the wall, so the layer next to a
+    wall is filtered too. In a corner the normal is the two walls' mean, and
+    the mirror there only approximate. Where the fit fails (a stencil cut by the free
+    surface, or by a wall it leaves out, to half or less: the layer next to
+    either) and on free-surface particles it does nothing. The free-surface
+    flags are those of the last pressure step (none in a run's first step).
 
     The filter is explicit: nu_f dt / l0^2 must stay well under 0.1 (0.01 at
     nu_f = 1e-3 m^2/s, dt = 1e-3 s, l0 = 0.01 m); the viscous time-step limit
@@ -30,6 +39,7 @@ Description
           type: leastSquaresLaplacian
           viscosity: 1e-3       # nu_f [m^2/s]
           conditionLimit: 0.2   # the fit's, as the Laplacian model's
+          walls: none           # none | slip: the walls in the fit, at the mirrored velocity
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -51,8 +61,12 @@ public:
     std::string description() const override;
 
 private:
+    //- du_i / (dt nu_f) with the slip walls' mirrored velocities in the fit
+    void slipWallSum(const particles& p, const neighbourList& list, std::vector<vector>& sum) const;
+
     scalar viscosity_;
     laplacianModels::leastSquaresFit fit_;
+    bool slipWalls_;
 };
 
 } // namespace mps::velocityFilters

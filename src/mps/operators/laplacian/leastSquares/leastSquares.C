@@ -82,6 +82,8 @@ leastSquaresFit::leastSquaresFit(scalar radius, scalar l0, scalar conditionLimit
     latticeEigenvalue_ = smallestEigenvalue(lattice);
 }
 
+scalar leastSquaresFit::weight(scalar r) const { return fitWeight(r, radius_); }
+
 bool leastSquaresFit::coefficients(const particles& p, std::span<const std::int32_t> neighbours, std::size_t i,
                                    bool withWalls, scalar* a) const
 {

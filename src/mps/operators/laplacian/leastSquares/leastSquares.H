@@ -54,6 +54,9 @@ public:
 
     scalar radius() const { return radius_; }
 
+    //- The fit's weight w(r) = (1 - r/re)^2 of a neighbour at distance r (zero from re on)
+    scalar weight(scalar r) const;
+
     //- The `conditionLimit` entry of a model's dictionary (default 0.2), checked to be in (0, 1)
     static scalar conditionLimitEntry(const dictionary& dict);
 
