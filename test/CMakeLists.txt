@@ -21,6 +21,7 @@ add_executable(unitTests
   unit/surfaceTensionTest.C
   unit/auxiliaryCellTest.C
   unit/waveMakerTest.C
+  unit/irregularSeaTest.C
   unit/functionObjectsTest.C
   unit/particleGeneratorTest.C
 )

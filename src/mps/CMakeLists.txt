@@ -27,6 +27,7 @@ add_library(mpsCore
   regularisation/leastSquaresLaplacian/leastSquaresLaplacian.C
   boundary/waveMaker/waveTheory/waveTheory.C
   boundary/waveMaker/paddleSignal/paddleSignal.C
+  boundary/waveMaker/irregularSea/irregularSea.C
   boundary/waveMaker/waveMaker/waveMaker.C
   boundary/waveMaker/piston/piston.C
   boundary/waveMaker/flap/flap.C
@@ -56,6 +57,7 @@ add_library(mpsCore
   io/readPhysicalProperties.C
   io/particleFile.C
   io/timeDirectories.C
+  io/columnFile.C
   time/timeControl.C
 )
 target_include_directories(mpsCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

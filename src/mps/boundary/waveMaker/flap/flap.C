@@ -1,5 +1,6 @@
 #include "boundary/waveMaker/flap/flap.H"
 
+#include "boundary/waveMaker/irregularSea/irregularSea.H"
 #include "boundary/waveMaker/waveTheory/waveTheory.H"
 
 #include <cmath>
@@ -12,20 +13,20 @@ namespace
 const waveMaker::table::add<flap> registration("flap");
 }
 
-flap::flap(const dictionary& dict, const context& c)
-    : waveMaker(dict, c), wave_(regularWave::read(dict, c.g, waveTheory::flapTransfer)),
-      hinge_(dict.get<vector>("hinge"))
+flap::flap(const dictionary& dict, const context& c) : waveMaker(dict, c), hinge_(dict.get<vector>("hinge"))
 {
-    signal_ = wave_.signal();
-    motion_ = "flap (" + wave_.text() + ")";
+    paddleWaves waves = paddleWaves::read(dict, c.g, waveTheory::flapTransfer, c.caseDir);
+    signal_ = std::move(waves.signal);
+    depth_ = waves.depth;
+    motion_ = "flap (" + waves.text + ")";
 }
 
-scalar flap::angle(scalar t) const { return std::atan(signal_->value(t) / wave_.depth); }
+scalar flap::angle(scalar t) const { return std::atan(signal_->value(t) / depth_); }
 
 scalar flap::angleRate(scalar t) const
 {
-    const scalar q = signal_->value(t) / wave_.depth;
-    return signal_->rate(t) / wave_.depth / (1.0 + q * q);
+    const scalar q = signal_->value(t) / depth_;
+    return signal_->rate(t) / depth_ / (1.0 + q * q);
 }
 
 vector flap::position(const vector& x0, scalar t) const

@@ -17,6 +17,7 @@ Description
           wavePeriod: 1.2        # T [s]
           waterDepth: 0.3        # h [m]
           rampTime: 2.4          # [s], default 2 T
+          # waves: {type: irregular, ...}   # an irregular sea instead (irregularSea)
           hinge: [0, 0]          # [m], on the bed
 \*---------------------------------------------------------------------------*/
 #pragma once
@@ -42,8 +43,9 @@ private:
     scalar angle(scalar t) const;
     scalar angleRate(scalar t) const;
 
-    regularWave wave_;
     vector hinge_;
+    //- h [m]
+    scalar depth_ = 0.0;
 };
 
 } // namespace mps::waveMakers

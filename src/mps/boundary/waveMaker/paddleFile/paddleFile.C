@@ -1,38 +1,18 @@
 #include "boundary/waveMaker/paddleFile/paddleFile.H"
 
+#include "io/columnFile.H"
 #include "io/dictionary.H"
 
 #include <algorithm>
-#include <cmath>
-#include <fstream>
-#include <sstream>
 
 namespace mps
 {
 
 tableSignal::tableSignal(const std::filesystem::path& file)
 {
-    std::ifstream in(file);
-    if (!in) throw inputError(file.string() + ": cannot open the paddle motion file");
-    std::string line;
-    for (int lineNo = 1; std::getline(in, line); ++lineNo)
-    {
-        const auto hash = line.find('#');
-        if (hash != std::string::npos) line.erase(hash);
-        if (line.find_first_not_of(" \t\r") == std::string::npos) continue; // blank or comment only
-        std::istringstream row(line);
-        scalar t, x;
-        std::string extra;
-        if (!(row >> t >> x) || (row >> extra) || !std::isfinite(t) || !std::isfinite(x))
-            throw inputError(file.string() + ":" + std::to_string(lineNo) + ": expected two numbers `t X` (time [s], "
-                             + "paddle displacement [m]), found '" + line + "'");
-        if (!t_.empty() && !(t > t_.back()))
-            throw inputError(file.string() + ":" + std::to_string(lineNo) + ": time " + std::to_string(t)
-                             + " does not increase (previous row: " + std::to_string(t_.back()) + ")");
-        t_.push_back(t);
-        x_.push_back(x);
-    }
-    if (t_.size() < 2) throw inputError(file.string() + ": expected at least two rows `t X`");
+    twoColumns table = readTwoColumns(file, "paddle motion", "`t X` (time [s], paddle displacement [m])", "time");
+    t_ = std::move(table.first);
+    x_ = std::move(table.second);
 }
 
 scalar tableSignal::value(scalar t) const

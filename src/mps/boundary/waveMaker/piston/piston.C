@@ -1,5 +1,6 @@
 #include "boundary/waveMaker/piston/piston.H"
 
+#include "boundary/waveMaker/irregularSea/irregularSea.H"
 #include "boundary/waveMaker/waveTheory/waveTheory.H"
 
 namespace mps::waveMakers
@@ -12,9 +13,9 @@ const waveMaker::table::add<piston> registration("piston");
 
 piston::piston(const dictionary& dict, const context& c) : waveMaker(dict, c)
 {
-    const regularWave wave = regularWave::read(dict, c.g, waveTheory::pistonTransfer);
-    signal_ = wave.signal();
-    motion_ = "piston (" + wave.text() + ")";
+    paddleWaves waves = paddleWaves::read(dict, c.g, waveTheory::pistonTransfer, c.caseDir);
+    signal_ = std::move(waves.signal);
+    motion_ = "piston (" + waves.text + ")";
 }
 
 } // namespace mps::waveMakers

@@ -17,6 +17,7 @@ Description
           wavePeriod: 1.2        # T [s]
           waterDepth: 0.3        # h [m]
           rampTime: 2.4          # [s], default 2 T
+          # waves: {type: irregular, ...}   # an irregular sea instead (irregularSea)
 \*---------------------------------------------------------------------------*/
 #pragma once
 

@@ -1,0 +1,125 @@
+/*---------------------------------------------------------------------------*\
+Class
+    mps::irregularSea
+
+Description
+    An irregular sea as a paddle makes it: a sum of linear waves
+    eta = sum_n a_n cos(omega_n t + phi_n) at the paddle, each component
+    made by its own stroke a_n / (H/S)(k_n h) (the paddle's linear transfer
+    function at the component's k_n), under a (1 - cos) ramp in over
+    rampTime and, when a duration is given, out over the rampTime before it.
+
+    The components lie on the frequencies f_n = n df, df = (fmax - fmin) /
+    components, from the first multiple of df at or above fmin, one a bin of
+    the band [fmin, fmax]: the sea repeats after 1/df; a_n = sqrt(2 S(f_n) df) (the deterministic-amplitude, random-phase
+    synthesis), the phases phi_n uniform in [0, 2 pi) from a 64-bit Mersenne
+    twister of the seed (std::mt19937_64 is the same sequence on every
+    machine, and the phases are built from its integers, not a library's
+    distribution). The spectrum S(f):
+
+    - JONSWAP (Hasselmann et al. 1973): f^-5 exp(-5/4 (fp/f)^4)
+      gamma^exp(-(f - fp)^2 / (2 sigma^2 fp^2)), sigma = 0.07 at f <= fp and
+      0.09 above, scaled so that 4 sqrt(m0) over the components is Hm0;
+    - PiersonMoskowitz: the same with gamma = 1;
+    - file: S(f) [m^2/Hz] from a file of rows `f S` (linear between rows,
+      zero outside them; not scaled), the band the file's first and last
+      frequency unless frequencyBand is given.
+
+    Usage (constant/waveProperties)
+        waveMaker:
+          type: piston                 # piston | flap
+          paddle: paddle
+          waterDepth: 0.2              # h [m]
+          waves:
+            type: irregular
+            spectrum: JONSWAP          # JONSWAP | PiersonMoskowitz | file
+            significantWaveHeight: 0.04  # Hm0 [m] (not with file)
+            peakPeriod: 1.0            # Tp [s] (not with file)
+            peakEnhancement: 3.3       # gamma (JONSWAP)
+            file: constant/spectrum.dat  # rows `f S` (file)
+            frequencyBand: [0.5, 3.0]  # [fmin, fmax] in fp ([Hz] with file)
+            components: 256
+            seed: 1
+            rampTime: 2.0              # [s], default 2 Tp
+            duration: 0                # [s]: the ramp out ends here; 0: no ramp out
+\*---------------------------------------------------------------------------*/
+#pragma once
+
+#include "boundary/waveMaker/paddleSignal/paddleSignal.H"
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mps
+{
+
+class dictionary;
+
+//- X(t) = r(t) sum_n A_n cos(omega_n t + phi_n): r the ramp in over rampTime and, when duration
+//  > 0, out over the rampTime before duration (zero from duration on)
+class componentSignal : public paddleSignal
+{
+public:
+    struct component
+    {
+        scalar omega, amplitude, phase;
+    };
+
+    componentSignal(std::vector<component> components, scalar rampTime, scalar duration);
+    scalar value(scalar t) const override;
+    scalar rate(scalar t) const override;
+
+private:
+    //- The sum and its rate at t, kept for the last t (the paddle's particles all ask at one t)
+    void evaluate(scalar t) const;
+
+    std::vector<component> components_;
+    scalar rampTime_, duration_;
+    mutable scalar lastTime_ = -1.0, lastValue_ = 0.0, lastRate_ = 0.0;
+    mutable bool evaluated_ = false;
+};
+
+//- The JONSWAP shape f^-5 exp(-5/4 (fp/f)^4) gamma^exp(-(f - fp)^2 / (2 sigma^2 fp^2)), not
+//  scaled (gamma = 1: Pierson-Moskowitz)
+scalar jonswapShape(scalar f, scalar peakFrequency, scalar gamma);
+
+struct irregularSea
+{
+    std::string spectrum;
+    //- Hm0 [m] and Tp [s] of the target (for file: of the file's spectrum over the band), gamma
+    scalar significantHeight = 0.0, peakPeriod = 0.0, gamma = 1.0;
+    scalar depth = 0.0, rampTime = 0.0, duration = 0.0;
+    std::uint64_t seed = 1;
+    //- [Hz]
+    scalar fmin = 0.0, fmax = 0.0, df = 0.0;
+    //- Per component: f_n [Hz], S(f_n) [m^2/Hz], a_n [m], phi_n, k_n [1/m], H/S
+    std::vector<scalar> frequency, density, amplitude, phase, waveNumber, transfer;
+
+    //- The `waves` dictionary (type irregular) of a paddle in depth h
+    static irregularSea read(const dictionary& waves, scalar depth, scalar g, scalar (*transferFunction)(scalar kh),
+                             const std::filesystem::path& caseDir);
+
+    //- "irregular waves, JONSWAP (gamma 3.3), Hm0 = ..., Tp = ..., h = ...: N components ..."
+    std::string text() const;
+
+    //- The paddle's signal: X = sum_n a_n / (H/S)_n cos(omega_n t + phi_n) under the ramps
+    std::unique_ptr<paddleSignal> signal() const;
+};
+
+//- The waves a piston or flap makes: regular ones from the waveMaker dictionary's own entries
+//  (regularWave), or those of its `waves` dictionary (type irregular)
+struct paddleWaves
+{
+    std::unique_ptr<paddleSignal> signal;
+    std::string text;
+    //- h [m]
+    scalar depth;
+
+    static paddleWaves read(const dictionary& waveMaker, scalar g, scalar (*transferFunction)(scalar kh),
+                            const std::filesystem::path& caseDir);
+};
+
+} // namespace mps

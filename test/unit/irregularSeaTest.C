@@ -1,0 +1,191 @@
+// Irregular seas of a piston or flap (constant/waveProperties, waves.type irregular): the paddle
+// signal of a JONSWAP sea, through the transfer function, holds the target Hm0 and Tp; the same
+// seed gives the same sea bit for bit; the ramps; a spectrum file; the entries are checked.
+#include "boundary/waveMaker/irregularSea/irregularSea.H"
+#include "boundary/waveMaker/waveMaker/waveMaker.H"
+#include "boundary/waveMaker/waveTheory/waveTheory.H"
+#include "inputErrorOf.H"
+#include "io/dictionary.H"
+
+#include <gtest/gtest.h>
+#include <unsupported/Eigen/FFT>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+using namespace mps;
+
+namespace
+{
+
+constexpr double g = 9.81, depth = 0.2;
+
+irregularSea seaOf(const std::string& entries, const std::filesystem::path& caseDir = ".")
+{
+    return irregularSea::read(dictionary::parse(entries, "constant/waveProperties"), depth, g,
+                              waveTheory::pistonTransfer, caseDir);
+}
+
+struct measuredSea
+{
+    double significantHeight, peakFrequency;
+};
+
+//- Hm0 and the peak frequency of the surface a paddle signal makes by linear theory: X(t)
+//  sampled over one repetition of the sea, each FFT bin up to 10 Hz (the seas here end at 3 Hz)
+//  times the piston's H/S at its k
+measuredSea measure(const paddleSignal& signal, double df)
+{
+    const int samples = 8192;
+    const double record = 1.0 / df, dt = record / samples;
+    std::vector<double> x(samples);
+    for (int i = 0; i < samples; ++i) x[i] = signal.value(100.0 * record + i * dt); // past the ramp
+    Eigen::FFT<double> fft;
+    std::vector<std::complex<double>> spectrum;
+    fft.fwd(spectrum, x);
+    double m0 = 0.0, largest = 0.0, peak = 0.0;
+    for (int n = 1; n < samples / 2 && n * df < 10.0; ++n)
+    {
+        const double f = n * df;
+        const double transfer = waveTheory::pistonTransfer(waveTheory::waveNumber(1.0 / f, depth, g) * depth);
+        const double a = 2.0 * std::abs(spectrum[n]) / samples * transfer; // the surface's amplitude
+        m0 += 0.5 * a * a;
+        if (a > largest) largest = a, peak = f;
+    }
+    return {4.0 * std::sqrt(m0), peak};
+}
+
+const std::string jonswap = "spectrum: JONSWAP\nsignificantWaveHeight: 0.05\npeakPeriod: 1.2\n"
+                            "components: 200\nseed: 42\nrampTime: 3\n";
+
+} // namespace
+
+TEST(irregularSea, jonswapPaddleSignalHoldsTheTargetHm0AndTp)
+{
+    const irregularSea sea = seaOf(jonswap);
+    ASSERT_EQ(sea.frequency.size(), 200u);
+    EXPECT_NEAR(sea.frequency.front(), 0.5 / 1.2, sea.df);
+    EXPECT_NEAR(sea.frequency.back(), 3.0 / 1.2, sea.df);
+    const auto signal = sea.signal();
+    const measuredSea measured = measure(*signal, sea.df);
+    EXPECT_NEAR(measured.significantHeight, 0.05, 0.03 * 0.05);
+    EXPECT_NEAR(measured.peakFrequency, 1.0 / 1.2, sea.df);
+    // Pierson-Moskowitz: the same Hm0, a broader peak (gamma 1)
+    const irregularSea pm = seaOf("spectrum: PiersonMoskowitz\nsignificantWaveHeight: 0.05\npeakPeriod: 1.2\n");
+    EXPECT_NEAR(measure(*pm.signal(), pm.df).significantHeight, 0.05, 0.03 * 0.05);
+    EXPECT_LT(*std::max_element(pm.density.begin(), pm.density.end()),
+              *std::max_element(sea.density.begin(), sea.density.end()) / 1.5);
+}
+
+TEST(irregularSea, sameSeedSameSeaBitForBit)
+{
+    const auto a = seaOf(jonswap).signal(), b = seaOf(jonswap).signal();
+    std::string other = jonswap;
+    other.replace(other.find("seed: 42"), 8, "seed: 43");
+    const auto c = seaOf(other).signal();
+    int differ = 0;
+    for (double t = 0.0; t < 60.0; t += 0.013)
+    {
+        EXPECT_EQ(a->value(t), b->value(t));
+        EXPECT_EQ(a->rate(t), b->rate(t));
+        differ += a->value(t) != c->value(t);
+    }
+    EXPECT_GT(differ, 4000);
+    // The phases lie in [0, 2 pi)
+    const irregularSea sea = seaOf(jonswap);
+    for (const double phase : sea.phase)
+    {
+        EXPECT_GE(phase, 0.0);
+        EXPECT_LT(phase, 2.0 * M_PI);
+    }
+    EXPECT_NE(sea.phase[0], sea.phase[1]);
+}
+
+TEST(irregularSea, rampsInAndOutWithAConsistentRate)
+{
+    const irregularSea sea = seaOf(jonswap + "duration: 20\n");
+    const auto signal = sea.signal();
+    EXPECT_EQ(signal->value(0.0), 0.0);
+    EXPECT_EQ(signal->value(20.0), 0.0);
+    EXPECT_EQ(signal->value(25.0), 0.0);
+    EXPECT_EQ(signal->rate(25.0), 0.0);
+    // The rate is the derivative of the value, in the ramps and between them
+    for (const double t : {0.7, 2.9, 9.0, 17.5, 19.8})
+    {
+        const double h = 1e-6;
+        const double difference = (signal->value(t + h) - signal->value(t - h)) / (2.0 * h);
+        EXPECT_NEAR(signal->rate(t), difference, 1e-7 * (1.0 + std::abs(difference))) << "t = " << t;
+    }
+}
+
+TEST(irregularSea, spectrumFromAFile)
+{
+    const auto dir = std::filesystem::temp_directory_path() / "mpsIrregularSeaTest";
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir / "constant");
+    {
+        // The JONSWAP sea above, tabulated every 0.01 Hz
+        const irregularSea target = seaOf(jonswap);
+        const double scale = target.density[0] / jonswapShape(target.frequency[0], 1.0 / 1.2, 3.3);
+        std::ofstream f(dir / "constant/spectrum.dat");
+        f << "# f [Hz]  S [m^2/Hz]\n";
+        for (int n = 30; n <= 300; ++n) f << 0.01 * n << " " << scale * jonswapShape(0.01 * n, 1.0 / 1.2, 3.3) << "\n";
+    }
+    const irregularSea sea = seaOf("spectrum: file\nfile: constant/spectrum.dat\ncomponents: 300\n", dir);
+    EXPECT_NEAR(sea.significantHeight, 0.05, 0.02 * 0.05);
+    EXPECT_NEAR(1.0 / sea.peakPeriod, 1.0 / 1.2, 0.01);
+    EXPECT_NEAR(measure(*sea.signal(), sea.df).significantHeight, sea.significantHeight, 1e-3 * 0.05);
+
+    {
+        std::ofstream f(dir / "constant/bad.dat");
+        f << "0.5 0.001\n0.6 x\n";
+    }
+    const std::string bad = test::inputErrorOf([&] { seaOf("spectrum: file\nfile: constant/bad.dat\n", dir); });
+    EXPECT_NE(bad.find("bad.dat:2: expected two numbers `f S`"), std::string::npos) << bad;
+}
+
+TEST(irregularSea, checksItsEntries)
+{
+    auto errorOf = [](const std::string& entries) { return test::inputErrorOf([&] { seaOf(entries); }); };
+    EXPECT_NE(errorOf("spectrum: Bretschneider\n").find("constant/waveProperties:1:"), std::string::npos);
+    EXPECT_NE(errorOf("peakPeriod: 1\n").find("significantWaveHeight"), std::string::npos);
+    const std::string band = errorOf("significantWaveHeight: 0.05\npeakPeriod: 1\nfrequencyBand: [2, 1]\n");
+    EXPECT_NE(band.find("constant/waveProperties:3:"), std::string::npos) << band;
+    EXPECT_NE(band.find("fmin < fmax"), std::string::npos) << band;
+    const std::string gamma = errorOf("significantWaveHeight: 0.05\npeakPeriod: 1\npeakEnhancement: 0.5\n");
+    EXPECT_NE(gamma.find("gamma >= 1"), std::string::npos) << gamma;
+    const std::string duration = errorOf("significantWaveHeight: 0.05\npeakPeriod: 1\nrampTime: 2\nduration: 3\n");
+    EXPECT_NE(duration.find("twice rampTime"), std::string::npos) << duration;
+}
+
+TEST(irregularSea, aPistonMakesTheSeaOfItsWavesEntry)
+{
+    // The wave maker reads `waves`: the piston's signal is the sea's, and an entry of regular waves
+    // beside it is unknown
+    particles p;
+    p.regionNames = {"paddle"};
+    p.append(vector(0.0, 0.05), particleType::wall, 0, 0);
+    const auto d = dictionary::parse("waveMaker:\n  type: piston\n  paddle: paddle\n  waterDepth: 0.2\n"
+                                     "  waves: {type: irregular, significantWaveHeight: 0.05, peakPeriod: 1.2,\n"
+                                     "          components: 200, seed: 42, rampTime: 3}\n",
+                                     "constant/waveProperties");
+    const auto maker = waveMaker::New(d, {".", p, 0.0, g});
+    const auto sea = seaOf(jonswap);
+    EXPECT_EQ(maker->signal().value(7.3), sea.signal()->value(7.3));
+    EXPECT_NE(maker->description().find("irregular waves, JONSWAP (gamma 3.3), Hm0 = 0.05 m"), std::string::npos)
+        << maker->description();
+    const std::string both = test::inputErrorOf(
+        [&]
+        {
+            waveMaker::New(dictionary::parse("waveMaker: {type: piston, paddle: paddle, waterDepth: 0.2, "
+                                             "waveHeight: 0.04, waves: {type: irregular, "
+                                             "significantWaveHeight: 0.05, peakPeriod: 1}}\n",
+                                             "constant/waveProperties"),
+                           {".", p, 0.0, g});
+        });
+    EXPECT_NE(both.find("waveHeight"), std::string::npos) << both;
+}
