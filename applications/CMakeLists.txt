@@ -19,3 +19,4 @@ target_link_libraries(mpsParticlesToCsv PRIVATE mps::core)
 
 # A script: copied to bin/ (it finds the project from there).
 configure_file(utilities/mpsErrorVsTime/mpsErrorVsTime.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/mpsErrorVsTime COPYONLY)
+configure_file(utilities/mpsWaveAnalysis/mpsWaveAnalysis.py ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/mpsWaveAnalysis COPYONLY)

@@ -63,6 +63,21 @@ set_tests_properties(unit.waveHeight.firstHarmonic unit.waveHeight.fittedPeriod 
   unit.waveHeight.incidentWave unit.waveHeight.reflectionMisleadsOneGauge
   PROPERTIES LABELS unit)
 
+# mpsWaveAnalysis (applications/utilities/mpsWaveAnalysis): on the regular record above it finds R =
+# 0.3 within 0.02; on synthetic JONSWAP seas with and without a reflected sea of R = 0.4 it finds R,
+# the incident Hm0, each gauge's Hm0 and H1/3 as linear theory has them (test/regression/waveAnalysisCheck.py).
+add_test(NAME unit.mpsWaveAnalysis.regularReflection
+  COMMAND ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/mpsWaveAnalysis ${CMAKE_CURRENT_SOURCE_DIR}/data/incidentWave -start 1 -end 5
+    -reflection 2.02,2.22,2.42 -output ${CMAKE_CURRENT_BINARY_DIR}/waveAnalysis/regularReflection)
+set_tests_properties(unit.mpsWaveAnalysis.regularReflection PROPERTIES
+  PASS_REGULAR_EXPRESSION "Hm0_I = 0\\.056[0-9]* m.* R = 0\\.(2[89]|3[01])")
+add_test(NAME unit.mpsWaveAnalysis.syntheticSeas
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/waveAnalysisCheck.py
+    ${CMAKE_RUNTIME_OUTPUT_DIRECTORY}/mpsWaveAnalysis ${CMAKE_CURRENT_BINARY_DIR}/waveAnalysis/syntheticSeas)
+set_tests_properties(unit.mpsWaveAnalysis.syntheticSeas PROPERTIES PASS_REGULAR_EXPRESSION "PASS \\(waveAnalysis\\)"
+  FAIL_REGULAR_EXPRESSION "FAIL")
+set_tests_properties(unit.mpsWaveAnalysis.regularReflection unit.mpsWaveAnalysis.syntheticSeas PROPERTIES LABELS unit)
+
 set(tutorials ${PROJECT_SOURCE_DIR}/tutorials)
 set(runs ${CMAKE_CURRENT_BINARY_DIR}/runs)
 set(scripts ${CMAKE_CURRENT_SOURCE_DIR}/regression)

@@ -15,6 +15,7 @@
 #include <complex>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <vector>
 
 using namespace mps;
@@ -176,6 +177,22 @@ TEST(irregularSea, aPistonMakesTheSeaOfItsWavesEntry)
     const auto maker = waveMaker::New(d, {".", p, 0.0, g});
     const auto sea = seaOf(jonswap);
     EXPECT_EQ(maker->signal().value(7.3), sea.signal()->value(7.3));
+    ASSERT_TRUE(maker->sea());
+    EXPECT_EQ(maker->sea()->amplitude, sea.amplitude);
+    // Its components as the table mpsWaveAnalysis reads: one row each, `f S ...`
+    const auto table = std::filesystem::temp_directory_path() / "mpsIrregularSeaTest.components/targetSpectrum.dat";
+    maker->sea()->writeComponents(table);
+    std::ifstream in(table);
+    int rows = 0;
+    double f = 0.0, S = 0.0;
+    for (std::string line; std::getline(in, line);)
+    {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream(line) >> f >> S;
+        EXPECT_EQ(f, sea.frequency[rows]) << line;
+        ++rows;
+    }
+    EXPECT_EQ(rows, 200);
     EXPECT_NE(maker->description().find("irregular waves, JONSWAP (gamma 3.3), Hm0 = 0.05 m"), std::string::npos)
         << maker->description();
     const std::string both = test::inputErrorOf(

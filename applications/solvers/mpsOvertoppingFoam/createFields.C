@@ -92,6 +92,9 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
         absorption_ = absorption::New(waves);
         waves.checkUnknownKeys();
         if (waveMaker_) waveMaker_->move(particles_, time_);
+        // An irregular sea's components, for mpsWaveAnalysis to draw the target spectrum
+        if (waveMaker_ && waveMaker_->sea())
+            waveMaker_->sea()->writeComponents(caseDir_ / "postProcessing/waveMaker/targetSpectrum.dat");
     }
 
     checkFixedDeltaT(control_);

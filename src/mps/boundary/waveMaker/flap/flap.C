@@ -17,6 +17,7 @@ flap::flap(const dictionary& dict, const context& c) : waveMaker(dict, c), hinge
 {
     paddleWaves waves = paddleWaves::read(dict, c.g, waveTheory::flapTransfer, c.caseDir);
     signal_ = std::move(waves.signal);
+    sea_ = std::move(waves.sea);
     depth_ = waves.depth;
     motion_ = "flap (" + waves.text + ")";
 }

@@ -6,9 +6,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <numbers>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 
 namespace mps
 {
@@ -194,20 +196,35 @@ std::string irregularSea::text() const
     return text.str();
 }
 
+void irregularSea::writeComponents(const std::filesystem::path& file) const
+{
+    std::filesystem::create_directories(file.parent_path());
+    std::ofstream out(file);
+    if (!out) throw std::runtime_error(file.string() + ": cannot write the sea's components");
+    out << "# The components of the paddle's sea: " << text() << "\n"
+        << "# f [Hz]\tS [m^2/Hz]\ta [m]\tphase [rad]\tk [1/m]\tH/S\n";
+    out.precision(17); // round trip
+    for (std::size_t n = 0; n < frequency.size(); ++n)
+        out << frequency[n] << '\t' << density[n] << '\t' << amplitude[n] << '\t' << phase[n] << '\t' << waveNumber[n]
+            << '\t' << transfer[n] << '\n';
+}
+
 paddleWaves paddleWaves::read(const dictionary& d, scalar g, scalar (*transferFunction)(scalar kh),
                               const std::filesystem::path& caseDir)
 {
     if (!d.found("waves"))
     {
         const regularWave wave = regularWave::read(d, g, transferFunction);
-        return {wave.signal(), wave.text(), wave.depth};
+        return {wave.signal(), wave.text(), wave.depth, std::nullopt};
     }
     const dictionary waves = d.subDict("waves");
     waves.getChoice("type", {"irregular"});
     const scalar depth = positiveEntry(d, "waterDepth");
-    const irregularSea sea = irregularSea::read(waves, depth, g, transferFunction, caseDir);
+    irregularSea sea = irregularSea::read(waves, depth, g, transferFunction, caseDir);
     waves.checkUnknownKeys();
-    return {sea.signal(), sea.text(), depth};
+    auto signal = sea.signal();
+    std::string text = sea.text();
+    return {std::move(signal), std::move(text), depth, std::move(sea)};
 }
 
 } // namespace mps

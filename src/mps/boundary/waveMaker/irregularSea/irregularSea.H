@@ -11,10 +11,9 @@ Description
 
     The components lie on the frequencies f_n = n df, df = (fmax - fmin) /
     components, from the first multiple of df at or above fmin, one a bin of
-    the band [fmin, fmax]: the sea repeats after 1/df; a_n = sqrt(2 S(f_n) df) (the deterministic-amplitude, random-phase
-    synthesis), the phases phi_n uniform in [0, 2 pi) from a 64-bit Mersenne
-    twister of the seed (std::mt19937_64 is the same sequence on every
-    machine, and the phases are built from its integers, not a library's
+    the band [fmin, fmax]: the sea repeats after 1/df; a_n = sqrt(2 S(f_n) df) (the deterministic-amplitude,
+random-phase synthesis), the phases phi_n uniform in [0, 2 pi) from a 64-bit Mersenne twister of the seed
+(std::mt19937_64 is the same sequence on every machine, and the phases are built from its integers, not a library's
     distribution). The spectrum S(f):
 
     - JONSWAP (Hasselmann et al. 1973): f^-5 exp(-5/4 (fp/f)^4)
@@ -50,6 +49,7 @@ Description
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -107,6 +107,10 @@ struct irregularSea
 
     //- The paddle's signal: X = sum_n a_n / (H/S)_n cos(omega_n t + phi_n) under the ramps
     std::unique_ptr<paddleSignal> signal() const;
+
+    //- The components as a table (rows f S a phi k H/S, `#` header): the target spectrum that
+    //  mpsWaveAnalysis draws over the measured ones
+    void writeComponents(const std::filesystem::path& file) const;
 };
 
 //- The waves a piston or flap makes: regular ones from the waveMaker dictionary's own entries
@@ -117,6 +121,8 @@ struct paddleWaves
     std::string text;
     //- h [m]
     scalar depth;
+    //- The sea, for irregular waves
+    std::optional<irregularSea> sea;
 
     static paddleWaves read(const dictionary& waveMaker, scalar g, scalar (*transferFunction)(scalar kh),
                             const std::filesystem::path& caseDir);

@@ -15,6 +15,7 @@ piston::piston(const dictionary& dict, const context& c) : waveMaker(dict, c)
 {
     paddleWaves waves = paddleWaves::read(dict, c.g, waveTheory::pistonTransfer, c.caseDir);
     signal_ = std::move(waves.signal);
+    sea_ = std::move(waves.sea);
     motion_ = "piston (" + waves.text + ")";
 }
 

@@ -20,12 +20,13 @@ Description
 \*---------------------------------------------------------------------------*/
 #pragma once
 
-#include "boundary/waveMaker/paddleSignal/paddleSignal.H"
+#include "boundary/waveMaker/irregularSea/irregularSea.H"
 #include "core/particles.H"
 #include "io/runTimeSelectionTable.H"
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <unordered_map>
 
@@ -70,6 +71,9 @@ public:
 
     const paddleSignal& signal() const { return *signal_; }
 
+    //- The irregular sea the paddle makes; null for other waves
+    const irregularSea* sea() const { return sea_ ? &*sea_ : nullptr; }
+
     //- "paddle 'name', " and the model's own description
     std::string description() const;
 
@@ -81,6 +85,8 @@ protected:
     //  motion for the log
     std::unique_ptr<paddleSignal> signal_;
     std::string motion_;
+    //- Set by a model that makes an irregular sea
+    std::optional<irregularSea> sea_;
 
 private:
     std::string paddle_;

@@ -1,0 +1,300 @@
+#!/usr/bin/python3
+"""Wave analysis of a case's wave gauges: sea-state statistics per gauge, spectra, and the incident
+and reflected waves.
+
+    mpsWaveAnalysis [CASE=.] [-start T0] [-end T1] [-gauges FILE] [-reflection X,X[,X...]]
+                    [-depth H] [-band FMIN,FMAX] [-smooth N] [-target FILE] [-output DIR]
+
+Reads the surface heights of the waveGauges function object (FILE, default
+CASE/postProcessing/gauges/0/surfaceHeight.dat; the gauges' x from its header) over [T0, T1)
+(default: all of it; a whole number of wave periods, or of the sea's repeat time, keeps the spectral
+lines in their bins), each gauge about its mean level over the window, and writes to DIR (default
+CASE/postProcessing/waveAnalysis):
+
+  waveStatistics.dat, .png  per gauge: the mean level, Hm0 = 4 sqrt(m0) (m0 the variance of the
+                            surface), Tp (the peak of the spectrum smoothed over N bins; default
+                            the odd number of bins nearest a tenth of the raw peak frequency),
+                            and by zero down-crossing the number of waves, H1/3 (the mean of the
+                            highest third), Hmax and the mean period Tz; the PNG draws them along x
+  spectra.png               the spectrum of each gauge (the periodogram smoothed over N bins), with
+                            the target spectrum drawn over it: FILE of rows `f S` [Hz] [m^2/Hz]
+                            (default CASE/postProcessing/waveMaker/targetSpectrum.dat, which the
+                            solver writes for an irregular sea), when there is one
+  reflection.dat, .png      with -reflection (two or more gauges, by their x): the incident and the
+                            reflected wave by the least squares of Mansard & Funke (1980), at each
+                            frequency of the band B_p = A_I exp(-i k x_p) + A_R exp(i k x_p) over the
+                            gauges p, k from linear dispersion in depth H (default: the gauges'
+                            mean level, the bed being at y = 0 in the tutorials); frequencies where
+                            the gauges cannot tell the two apart (the least-squares matrix's
+                            condition number over 10, e.g. two gauges half a wavelength apart) are
+                            left out. Hm0 of each, and R = sqrt(m0_R / m0_I), over the band
+                            (default [0.5, 2] fp, fp from the first of these gauges; -band in Hz)
+
+It prints the tables too. numpy's FFT; matplotlib for the figures.
+"""
+import argparse
+import math
+import os
+import re
+import sys
+
+import numpy as np
+
+G = 9.81
+
+
+def read_gauges(path):
+    """Times, the gauges' x and their heights (one column per gauge) of a surfaceHeight.dat."""
+    try:
+        with open(path) as f:
+            header = [line for line in f if line.startswith('#')]
+    except OSError as error:
+        sys.exit(f'mpsWaveAnalysis: cannot read the gauges file {path}: {error.strerror}')
+    xs = None
+    for line in header:
+        found = re.findall(r'x = ([-+0-9.eE]+) m', line)
+        if found:
+            xs = np.array([float(x) for x in found])
+    if xs is None:
+        sys.exit(f'mpsWaveAnalysis: {path}: no gauge positions "y(x = ... m)" in its header')
+    data = np.loadtxt(path, comments='#', ndmin=2)
+    if data.shape[1] != len(xs) + 1:
+        sys.exit(f'mpsWaveAnalysis: {path}: {data.shape[1] - 1} columns of heights for {len(xs)} gauges')
+    return data[:, 0], xs, data[:, 1:]
+
+
+def window(t, y, start, end, path):
+    """The rows within [start, end), checked to be evenly sampled; returns t, y and dt."""
+    keep = (t >= start - 1e-9) & (t < end - 1e-9)
+    t, y = t[keep], y[keep]
+    if len(t) < 16:
+        sys.exit(f'mpsWaveAnalysis: {path}: {len(t)} rows in [{start}, {end}] s; at least 16 are needed')
+    steps = np.diff(t)
+    dt = float(np.median(steps))
+    if np.max(np.abs(steps - dt)) > 1e-6 * dt + 1e-9:
+        worst = int(np.argmax(np.abs(steps - dt)))
+        sys.exit(f'mpsWaveAnalysis: {path}: the gauges are not evenly sampled (step {steps[worst]:g} s at '
+                 f't = {t[worst]:g} s against {dt:g} s); write them with writeControl runTime')
+    return t, y, dt
+
+
+def spectrum(eta, dt):
+    """One-sided periodogram S(f) [m^2/Hz] at f = n / (N dt), n >= 1, and the FFT coefficients."""
+    n = len(eta)
+    coefficients = np.fft.rfft(eta)
+    f = np.fft.rfftfreq(n, dt)
+    density = 2.0 * np.abs(coefficients) ** 2 * dt / n
+    if n % 2 == 0:
+        density[-1] /= 2.0  # the Nyquist bin is its own mirror
+    return f[1:], density[1:], coefficients[1:]
+
+
+def smoothed(density, bins):
+    """The spectrum averaged over `bins` neighbouring bins (a band average)."""
+    if bins <= 1:
+        return density
+    return np.convolve(density, np.ones(bins) / bins, mode='same')
+
+
+def zero_down_crossing(t, eta):
+    """Heights and periods of the waves between successive zero down-crossings."""
+    down = np.nonzero((eta[:-1] >= 0.0) & (eta[1:] < 0.0))[0]
+    times = t[down] + (t[down + 1] - t[down]) * eta[down] / (eta[down] - eta[down + 1])
+    heights = np.array([eta[a:b + 1].max() - eta[a:b + 1].min() for a, b in zip(down[:-1], down[1:])])
+    return heights, np.diff(times)
+
+
+def smoothing_bins(f, density, bins):
+    """`bins`, or by default the odd number of bins nearest a tenth of the raw peak frequency."""
+    if bins:
+        return bins
+    width = 0.1 * f[int(np.argmax(density))] / (f[1] - f[0]) if len(f) > 1 else 1.0
+    return max(1, 2 * int(round((width - 1.0) / 2.0)) + 1)
+
+
+def statistics(t, eta, dt, bins):
+    f, density, _ = spectrum(eta, dt)
+    bins = smoothing_bins(f, density, bins)
+    heights, periods = zero_down_crossing(t, eta)
+    third = np.sort(heights)[::-1][:max(1, len(heights) // 3)] if len(heights) else np.array([math.nan])
+    return {
+        'Hm0': 4.0 * math.sqrt(np.mean(eta ** 2)),
+        'Tp': 1.0 / f[int(np.argmax(smoothed(density, bins)))],
+        'waves': len(heights),
+        'H1/3': float(np.mean(third)),
+        'Hmax': float(heights.max()) if len(heights) else math.nan,
+        'Tz': float(np.mean(periods)) if len(periods) else math.nan,
+    }
+
+
+def wave_number(f, depth):
+    """k of linear dispersion (2 pi f)^2 = g k tanh(k h), by Newton from the deep-water value."""
+    omega2 = (2.0 * math.pi * f) ** 2
+    k = max(omega2 / G, 2.0 * math.pi * f / math.sqrt(G * depth))
+    for _ in range(100):
+        th = math.tanh(k * depth)
+        step = (G * k * th - omega2) / (G * th + G * k * depth * (1.0 - th * th))
+        k -= step
+        if abs(step) < 1e-13 * k:
+            break
+    return k
+
+
+def reflection(xs, etas, dt, depth, band):
+    """Incident and reflected waves over the gauges at xs (Mansard & Funke 1980), per frequency of
+    the band: f, S_I, S_R [m^2/Hz] and the frequencies left out."""
+    n = etas.shape[1]
+    coefficients = np.array([spectrum(eta, dt)[2] for eta in etas])
+    f = np.fft.rfftfreq(n, dt)[1:]
+    to_density = 2.0 * dt / n
+    rows, left_out = [], []
+    for b in np.nonzero((f >= band[0]) & (f <= band[1]))[0]:
+        k = wave_number(f[b], depth)
+        matrix = np.column_stack([np.exp(-1j * k * xs), np.exp(1j * k * xs)])
+        if np.linalg.cond(matrix) > 10.0:
+            left_out.append(f[b])
+            continue
+        (incident, reflected), *_ = np.linalg.lstsq(matrix, coefficients[:, b], rcond=None)
+        rows.append((f[b], to_density * abs(incident) ** 2, to_density * abs(reflected) ** 2))
+    return np.array(rows).reshape(-1, 3), left_out
+
+
+def read_target(path):
+    if not path or not os.path.exists(path):
+        return None
+    target = np.loadtxt(path, comments='#', ndmin=2)
+    return target[:, 0], target[:, 1]
+
+
+def figures(output, xs, table, spectra, target, reflected):
+    try:
+        import matplotlib
+        matplotlib.use('Agg')
+        import matplotlib.pyplot as plt
+    except ImportError:
+        print('mpsWaveAnalysis: no matplotlib (apt-get install python3-matplotlib): no figures', file=sys.stderr)
+        return
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for key, style in (('Hm0', 'o-'), ('H1/3', 's--'), ('Hmax', '^:')):
+        ax.plot(xs, [row[key] for row in table], style, label=key)
+    ax.set_xlabel('x [m]')
+    ax.set_ylabel('wave height [m]')
+    ax.set_title('Wave heights along the flume')
+    ax.grid(True, alpha=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(os.path.join(output, 'waveStatistics.png'), dpi=120)
+    plt.close(fig)
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for x, (f, density) in zip(xs, spectra):
+        ax.plot(f, density, lw=1, label=f'x = {x:g} m')
+    if target is not None:
+        ax.plot(target[0], target[1], 'k--', lw=2, label='target')
+    top = max(float(np.max(density)) for _, density in spectra)
+    if target is not None:
+        top = max(top, float(np.max(target[1])))
+    peak = max(float(f[np.argmax(density)]) for f, density in spectra)
+    ax.set_xlim(0.0, 4.0 * peak)
+    ax.set_ylim(0.0, 1.1 * top)
+    ax.set_xlabel('f [Hz]')
+    ax.set_ylabel('S(f) [m$^2$/Hz]')
+    ax.set_title('Spectra at the gauges')
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(os.path.join(output, 'spectra.png'), dpi=120)
+    plt.close(fig)
+
+    if reflected is not None:
+        rows = reflected
+        fig, ax = plt.subplots(figsize=(7, 4))
+        ax.plot(rows[:, 0], rows[:, 1], label='incident')
+        ax.plot(rows[:, 0], rows[:, 2], label='reflected')
+        ax.set_xlabel('f [Hz]')
+        ax.set_ylabel('S(f) [m$^2$/Hz]')
+        ax.set_title('Incident and reflected spectra (Mansard & Funke 1980)')
+        ax.grid(True, alpha=0.3)
+        ax.legend()
+        fig.tight_layout()
+        fig.savefig(os.path.join(output, 'reflection.png'), dpi=120)
+        plt.close(fig)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog='mpsWaveAnalysis', description=__doc__.split('\n')[0])
+    parser.add_argument('case', nargs='?', default='.')
+    parser.add_argument('-start', type=float, default=-math.inf)
+    parser.add_argument('-end', type=float, default=math.inf)
+    parser.add_argument('-gauges')
+    parser.add_argument('-reflection', help='x of two or more gauges, comma-separated [m]')
+    parser.add_argument('-depth', type=float)
+    parser.add_argument('-band', help='FMIN,FMAX [Hz] of the reflection analysis')
+    parser.add_argument('-smooth', type=int, default=0, help='bins of the smoothed spectrum (default: auto)')
+    parser.add_argument('-target')
+    parser.add_argument('-output')
+    args = parser.parse_args(argv)
+
+    path = args.gauges or os.path.join(args.case, 'postProcessing', 'gauges', '0', 'surfaceHeight.dat')
+    t, xs, heights = read_gauges(path)
+    t, heights, dt = window(t, heights, args.start, args.end, path)
+    output = args.output or os.path.join(args.case, 'postProcessing', 'waveAnalysis')
+    os.makedirs(output, exist_ok=True)
+    means = heights.mean(axis=0)
+    etas = (heights - means).T
+
+    table, spectra = [], []
+    for eta in etas:
+        table.append(statistics(t, eta, dt, args.smooth))
+        f, density, _ = spectrum(eta, dt)
+        spectra.append((f, smoothed(density, smoothing_bins(f, density, args.smooth))))
+    header = '# x [m]\tmean level [m]\tHm0 [m]\tTp [s]\twaves\tH1/3 [m]\tHmax [m]\tTz [s]'
+    lines = [f'# Wave statistics over [{t[0]:g}, {t[-1]:g}] s ({path})', header]
+    for x, mean, row in zip(xs, means, table):
+        lines.append(f"{x:g}\t{mean:.6f}\t{row['Hm0']:.6f}\t{row['Tp']:.4f}\t{row['waves']}\t"
+                     f"{row['H1/3']:.6f}\t{row['Hmax']:.6f}\t{row['Tz']:.4f}")
+    with open(os.path.join(output, 'waveStatistics.dat'), 'w') as f:
+        f.write('\n'.join(lines) + '\n')
+    print('\n'.join(lines))
+
+    reflected = None
+    if args.reflection:
+        wanted = [float(x) for x in args.reflection.split(',')]
+        picks = []
+        for x in wanted:
+            nearest = int(np.argmin(np.abs(xs - x)))
+            if abs(xs[nearest] - x) > 1e-6:
+                sys.exit(f'mpsWaveAnalysis: no gauge at x = {x:g} m (the gauges: {", ".join("%g" % v for v in xs)})')
+            picks.append(nearest)
+        if len(set(picks)) < 2:
+            sys.exit('mpsWaveAnalysis: -reflection needs two or more gauges')
+        depth = args.depth if args.depth else float(np.mean(means[picks]))
+        if args.band:
+            band = [float(v) for v in args.band.split(',')]
+        else:
+            fp = 1.0 / table[picks[0]]['Tp']
+            band = [0.5 * fp, 2.0 * fp]
+        reflected, left_out = reflection(xs[picks], etas[picks], dt, depth, band)
+        if len(reflected) == 0:
+            sys.exit(f'mpsWaveAnalysis: no frequency of the band [{band[0]:g}, {band[1]:g}] Hz that the gauges '
+                     'can separate')
+        df = 1.0 / (len(t) * dt)
+        m0_incident, m0_reflected = reflected[:, 1].sum() * df, reflected[:, 2].sum() * df
+        summary = (f'# Incident and reflected waves (Mansard & Funke 1980) at x = '
+                   f'{", ".join("%g" % xs[p] for p in picks)} m, depth {depth:.4f} m, band '
+                   f'[{band[0]:.4f}, {band[1]:.4f}] Hz ({len(left_out)} frequencies left out)\n'
+                   f'# Hm0_I = {4 * math.sqrt(m0_incident):.6f} m, Hm0_R = {4 * math.sqrt(m0_reflected):.6f} m, '
+                   f'R = {math.sqrt(m0_reflected / m0_incident):.4f}\n'
+                   '# f [Hz]\tS_I [m^2/Hz]\tS_R [m^2/Hz]\n')
+        with open(os.path.join(output, 'reflection.dat'), 'w') as f:
+            f.write(summary)
+            np.savetxt(f, reflected, fmt='%.6g', delimiter='\t')
+        print(summary.rstrip('\n').split('\n# f')[0])
+
+    target = read_target(args.target or os.path.join(args.case, 'postProcessing', 'waveMaker', 'targetSpectrum.dat'))
+    figures(output, xs, table, spectra, target, reflected)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,123 @@
+#!/usr/bin/python3
+"""mpsWaveAnalysis on synthetic records of linear waves with known answers (a unit test, CTest).
+
+    waveAnalysisCheck.py MPSWAVEANALYSIS WORK_DIR
+
+A JONSWAP sea (Hm0 = 0.05 m, Tp = 1.2 s, gamma 3.3, in 0.2 m of water; 200 components on the bins of
+[0.5, 3] fp, random phases) over exactly its repeat time (96 s), at gauges 1.0, 1.17, 1.4 and 3.0 m:
+1. with a reflected sea of R = 0.4 from a wall at 5 m: the separation at the first three gauges finds
+   R within 0.02 and the incident Hm0 within 3 % (over a band that holds the whole sea); each gauge's
+   Hm0 is that of linear theory at its x (incident, reflected and their interference) within 1 %; Tp
+   within half the smoothing width (the default: 7 bins, a tenth of fp; smoothing moves the peak of
+   the skewed JONSWAP shape towards lower f);
+2. without it: each gauge's Hm0 within 1 % of 0.05 m, and H1/3 by zero down-crossing within 10 % of
+   Hm0 (a narrow-band sea: H1/3 is about 0.95 Hm0).
+Prints each check and PASS or FAIL; exits 1 on a failure.
+"""
+import math
+import os
+import re
+import subprocess
+import sys
+
+import numpy as np
+
+G, DEPTH, HM0, TP, GAMMA = 9.81, 0.2, 0.05, 1.2, 3.3
+GAUGES = np.array([1.0, 1.17, 1.4, 3.0])
+WALL = 5.0
+
+
+def wave_number(f):
+    omega2 = (2 * math.pi * f) ** 2
+    k = max(omega2 / G, 2 * math.pi * f / math.sqrt(G * DEPTH))
+    for _ in range(100):
+        th = math.tanh(k * DEPTH)
+        k -= (G * k * th - omega2) / (G * th + G * k * DEPTH * (1 - th * th))
+    return k
+
+
+def sea():
+    fp = 1 / TP
+    df = 2.5 * fp / 200
+    f = df * np.arange(math.ceil(0.5 * fp / df - 1e-9), math.ceil(0.5 * fp / df - 1e-9) + 200)
+    sigma = np.where(f <= fp, 0.07, 0.09)
+    shape = f ** -5 * np.exp(-1.25 * (fp / f) ** 4) * GAMMA ** np.exp(-0.5 * ((f - fp) / (sigma * fp)) ** 2)
+    density = shape * (HM0 / 4) ** 2 / (shape.sum() * df)
+    amplitude = np.sqrt(2 * density * df)
+    phase = np.random.default_rng(7).uniform(0, 2 * math.pi, len(f))
+    return f, amplitude, phase, df
+
+
+def write_record(path, reflection):
+    f, a, phase, df = sea()
+    k = np.array([wave_number(v) for v in f])
+    dt = 0.02
+    t = dt * np.arange(int(round(1 / df / dt)))
+    columns = []
+    for x in GAUGES:
+        eta = np.zeros_like(t)
+        for n in range(len(f)):
+            w = 2 * math.pi * f[n]
+            eta += a[n] * np.cos(w * t - k[n] * x + phase[n])
+            eta += reflection * a[n] * np.cos(w * t + k[n] * x - 2 * k[n] * WALL + phase[n])
+        columns.append(DEPTH + eta)
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, 'w') as out:
+        out.write('# Free-surface height y [m] at the gauges (a synthetic record)\n')
+        out.write('# Time [s]\t' + '\t'.join(f'y(x = {x:g} m) [m]' for x in GAUGES) + '\n')
+        np.savetxt(out, np.column_stack([t] + columns), fmt='%.10g', delimiter='\t')
+    # Each gauge's Hm0 by linear theory: the incident, the reflected and their interference
+    expected = [4 * math.sqrt(np.sum(0.5 * a ** 2 * (1 + reflection ** 2
+                                                       + 2 * reflection * np.cos(2 * k * (x - WALL))))) for x in GAUGES]
+    return expected, df
+
+
+failures = 0
+
+
+def check(name, value, target, tolerance):
+    global failures
+    ok = abs(value - target) <= tolerance
+    failures += not ok
+    print(f'{"PASS" if ok else "FAIL"}: {name} {value:.5g}, expected {target:.5g} +- {tolerance:.3g}')
+
+
+def analyse(tool, case, extra):
+    out = subprocess.run([tool, case] + extra, capture_output=True, text=True)
+    if out.returncode != 0:
+        print(out.stdout, out.stderr)
+        sys.exit(f'FAIL: mpsWaveAnalysis exited with {out.returncode}')
+    print(out.stdout)
+    rows = np.loadtxt(os.path.join(case, 'postProcessing', 'waveAnalysis', 'waveStatistics.dat'), comments='#')
+    return out.stdout, rows
+
+
+def main():
+    tool, work = sys.argv[1], sys.argv[2]
+    case = os.path.join(work, 'reflected')
+    expected, df = write_record(os.path.join(case, 'postProcessing', 'gauges', '0', 'surfaceHeight.dat'), 0.4)
+    text, rows = analyse(tool, case, ['-reflection', '1.0,1.17,1.4', '-band', '0.4,2.6'])
+    found = re.search(r'Hm0_I = ([0-9.]+) m, Hm0_R = ([0-9.]+) m, R = ([0-9.]+)', text)
+    if not found:
+        sys.exit('FAIL: no reflection line in the output')
+    check('R', float(found.group(3)), 0.4, 0.02)
+    check('incident Hm0 [m]', float(found.group(1)), HM0, 0.03 * HM0)
+    for row, value in zip(rows, expected):
+        check(f'Hm0 at x = {row[0]:g} m [m]', row[2], value, 0.01 * value)
+    check('peak frequency [Hz]', 1 / rows[0, 3], 1 / TP, 3.5 * df * 1.001)
+    for name in ('waveStatistics.png', 'spectra.png', 'reflection.png'):
+        present = os.path.exists(os.path.join(case, 'postProcessing', 'waveAnalysis', name))
+        check(f'{name} written', float(present), 1.0, 0.0)
+
+    case = os.path.join(work, 'incident')
+    write_record(os.path.join(case, 'postProcessing', 'gauges', '0', 'surfaceHeight.dat'), 0.0)
+    _, rows = analyse(tool, case, [])
+    for row in rows:
+        check(f'Hm0 at x = {row[0]:g} m [m]', row[2], HM0, 0.01 * HM0)
+        check(f'H1/3 / Hm0 at x = {row[0]:g} m', row[5] / row[2], 0.95, 0.095)
+    print('PASS (waveAnalysis)' if failures == 0 else f'FAIL: {failures} checks')
+    return 1 if failures else 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
