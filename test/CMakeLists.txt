@@ -144,6 +144,13 @@ regression_test(waveFlume.waveHeight2.5L waveHeight ${runs}/waveFlume 3.03 7.0 1
 set_tests_properties(regression.waveFlume.waveHeight2.5L PROPERTIES FIXTURES_REQUIRED waveFlume)
 set_tests_properties(regression.waveFlume.run regression.waveFlume.waveHeight2L regression.waveFlume.waveHeight2.5L
   PROPERTIES LABELS "regression;validation")
+# An irregular sea (tutorials/irregularWaveFlume, JONSWAP Hm0 = 0.03 m, Tp = 1 s, label `validation`):
+# over one repetition of the sea after the ramp, Hm0 at the gauge 1 m from the paddle and the
+# incident Hm0 of the reflection analysis within 10 % of the target.
+tutorial_test(irregularWaveFlume irregularWaveFlume seaState
+  COMMAND /usr/bin/python3 ${scripts}/seaState.py ${runs}/irregularWaveFlume 1.0 0.03 0.10)
+set_tests_properties(regression.irregularWaveFlume.run regression.irregularWaveFlume.seaState
+  PROPERTIES LABELS "regression;validation")
 tutorial_test(verticalBreakwater verticalBreakwater overtopping
   OVERRIDES endTime 5
   COMMAND ${scripts}/overtopping.sh ${runs}/verticalBreakwater standard surfaceTension)

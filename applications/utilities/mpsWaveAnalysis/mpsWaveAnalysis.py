@@ -2,7 +2,7 @@
 """Wave analysis of a case's wave gauges: sea-state statistics per gauge, spectra, and the incident
 and reflected waves.
 
-    mpsWaveAnalysis [CASE=.] [-start T0] [-end T1] [-gauges FILE] [-reflection X,X[,X...]]
+    mpsWaveAnalysis [CASE=. | -case CASE] [-start T0] [-end T1] [-gauges FILE] [-reflection X,X[,X...]]
                     [-depth H] [-band FMIN,FMAX] [-smooth N] [-target FILE] [-output DIR]
 
 Reads the surface heights of the waveGauges function object (FILE, default
@@ -174,56 +174,45 @@ def figures(output, xs, table, spectra, target, reflected):
     except ImportError:
         print('mpsWaveAnalysis: no matplotlib (apt-get install python3-matplotlib): no figures', file=sys.stderr)
         return
+    def finish(fig, ax, xlabel, ylabel, title, name, **legend):
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(ylabel)
+        ax.set_title(title)
+        ax.grid(True, alpha=0.3)
+        ax.legend(**legend)
+        fig.tight_layout()
+        fig.savefig(os.path.join(output, name), dpi=120)
+        plt.close(fig)
+
     fig, ax = plt.subplots(figsize=(7, 4))
     for key, style in (('Hm0', 'o-'), ('H1/3', 's--'), ('Hmax', '^:')):
         ax.plot(xs, [row[key] for row in table], style, label=key)
-    ax.set_xlabel('x [m]')
-    ax.set_ylabel('wave height [m]')
-    ax.set_title('Wave heights along the flume')
-    ax.grid(True, alpha=0.3)
-    ax.legend()
-    fig.tight_layout()
-    fig.savefig(os.path.join(output, 'waveStatistics.png'), dpi=120)
-    plt.close(fig)
+    finish(fig, ax, 'x [m]', 'wave height [m]', 'Wave heights along the flume', 'waveStatistics.png')
 
     fig, ax = plt.subplots(figsize=(7, 4))
     for x, (f, density) in zip(xs, spectra):
         ax.plot(f, density, lw=1, label=f'x = {x:g} m')
-    if target is not None:
-        ax.plot(target[0], target[1], 'k--', lw=2, label='target')
     top = max(float(np.max(density)) for _, density in spectra)
     if target is not None:
+        ax.plot(target[0], target[1], 'k--', lw=2, label='target')
         top = max(top, float(np.max(target[1])))
     peak = max(float(f[np.argmax(density)]) for f, density in spectra)
     ax.set_xlim(0.0, 4.0 * peak)
     ax.set_ylim(0.0, 1.1 * top)
-    ax.set_xlabel('f [Hz]')
-    ax.set_ylabel('S(f) [m$^2$/Hz]')
-    ax.set_title('Spectra at the gauges')
-    ax.grid(True, alpha=0.3)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(os.path.join(output, 'spectra.png'), dpi=120)
-    plt.close(fig)
+    finish(fig, ax, 'f [Hz]', 'S(f) [m$^2$/Hz]', 'Spectra at the gauges', 'spectra.png', fontsize=7)
 
     if reflected is not None:
-        rows = reflected
         fig, ax = plt.subplots(figsize=(7, 4))
-        ax.plot(rows[:, 0], rows[:, 1], label='incident')
-        ax.plot(rows[:, 0], rows[:, 2], label='reflected')
-        ax.set_xlabel('f [Hz]')
-        ax.set_ylabel('S(f) [m$^2$/Hz]')
-        ax.set_title('Incident and reflected spectra (Mansard & Funke 1980)')
-        ax.grid(True, alpha=0.3)
-        ax.legend()
-        fig.tight_layout()
-        fig.savefig(os.path.join(output, 'reflection.png'), dpi=120)
-        plt.close(fig)
+        ax.plot(reflected[:, 0], reflected[:, 1], label='incident')
+        ax.plot(reflected[:, 0], reflected[:, 2], label='reflected')
+        finish(fig, ax, 'f [Hz]', 'S(f) [m$^2$/Hz]', 'Incident and reflected spectra (Mansard & Funke 1980)',
+               'reflection.png')
 
 
 def main(argv=None):
     parser = argparse.ArgumentParser(prog='mpsWaveAnalysis', description=__doc__.split('\n')[0])
     parser.add_argument('case', nargs='?', default='.')
+    parser.add_argument('-case', dest='caseOption', help='the case directory, as the solver takes it')
     parser.add_argument('-start', type=float, default=-math.inf)
     parser.add_argument('-end', type=float, default=math.inf)
     parser.add_argument('-gauges')
@@ -234,6 +223,8 @@ def main(argv=None):
     parser.add_argument('-target')
     parser.add_argument('-output')
     args = parser.parse_args(argv)
+    if args.caseOption:
+        args.case = args.caseOption
 
     path = args.gauges or os.path.join(args.case, 'postProcessing', 'gauges', '0', 'surfaceHeight.dat')
     t, xs, heights = read_gauges(path)
