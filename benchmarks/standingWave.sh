@@ -194,7 +194,8 @@ done
 # session 15), the least-squares Laplacian in the PPE and the viscosity, solved by GMRES
 # (-leastSquares; -leastSquares-defect0 with the report), the tutorial's velocity filter at another
 # nu_f [m^2/s] (-filterNU: -filter1e-4 ...), or without it (-noFilter: the tutorial until session 16),
-# or with the walls in its fit at the mirrored velocity (-slipWalls)
+# or with the walls in its fit at the mirrored velocity (-slipWalls) or at the particle's own
+# (-zeroGradientWalls)
 emptyCell() { echo "s/^  beta: 0.97/  beta: 0.97\\n  dirichlet: emptyCell\\n  cellSize: $1/"; }
 standardDivergence='s/^  divergence: corrected .*/  divergence: standard/'
 defect() { echo "s/^  clipNegativePressure: true/  defectCorrections: $1\\n  clipNegativePressure: true/"; }
@@ -204,9 +205,10 @@ gmres='s/^    solver: CG .*/    solver: GMRES/'
 filter() { echo "s/^  viscosity: 1e-3 .*/  viscosity: $1/"; }
 noFilter='/^velocityFilter:/,/^  viscosity:/d'
 slipWalls='s/^  viscosity: 1e-3 .*/  viscosity: 1e-3\n  walls: slip/'
+zeroGradientWalls='s/^  viscosity: 1e-3 .*/  viscosity: 1e-3\n  walls: zeroGradient/'
 for prefix in "" stillWater-; do
     a=$([ -z "$prefix" ] && echo 0.02 || echo 0)
-    for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0 -pairSum -negativePressureKept -defect0 -defect1 -defect2 -defect4 -pairSum-defect2 -standardDivergence -leastSquares -leastSquares-defect0 -filter1e-4 -filter3e-4 -filter2e-3 -filter3e-3 -noFilter -slipWalls -beta0.90 -inward -shift0.05 -shift0.2; do
+    for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0 -pairSum -negativePressureKept -defect0 -defect1 -defect2 -defect4 -pairSum-defect2 -standardDivergence -leastSquares -leastSquares-defect0 -filter1e-4 -filter3e-4 -filter2e-3 -filter3e-3 -noFilter -slipWalls -zeroGradientWalls -beta0.90 -inward -shift0.05 -shift0.2; do
         for velocity in "" -correctVelocity; do
             solver=""
             case $option in
@@ -215,6 +217,7 @@ for prefix in "" stillWater-; do
                 -filter*) edit=$(filter "${option#-filter}") ;;
                 -noFilter) edit=$noFilter ;;
                 -slipWalls) edit=$slipWalls ;;
+                -zeroGradientWalls) edit=$zeroGradientWalls ;;
                 -beta0.90) edit="s/^  beta: 0.97/  beta: 0.90/" ;;
                 -inward) edit="s/^  surface: fixed /  surface: inward /" ;;
                 -shift*) edit="s/^  coefficient: 0.1 /  coefficient: ${option#-shift} /" ;;
@@ -246,10 +249,11 @@ done
 # (and of the tutorial's scheme with the MPS divergence in the mixed source, as until session 15)
 # (and without the velocity filter, as until session 16; -standardDivergence is without it too;
 # and with the filter at another nu_f, or with slip walls)
-for scheme in "" -standardDivergence -noFilter -filter2e-3 -filter3e-3 -slipWalls; do
+for scheme in "" -standardDivergence -noFilter -filter2e-3 -filter3e-3 -slipWalls -zeroGradientWalls; do
     case $scheme in
         "") edit="" ;;
         -slipWalls) edit=$slipWalls ;;
+        -zeroGradientWalls) edit=$zeroGradientWalls ;;
         -standardDivergence) edit="$standardDivergence; $noFilter" ;;
         -filter*) edit=$(filter "${scheme#-filter}") ;;
         *) edit=$noFilter ;;

@@ -1,7 +1,7 @@
 // The velocity filter of the least-squares Laplacian: it leaves a potential flow alone on
 // disordered stencils, takes the energy out of particle-scale noise, sets no condition at a wall,
-// does nothing on the free surface, and checks its entries; with slip walls it filters the layer
-// next to a wall without slowing a flow along it.
+// does nothing on the free surface, and checks its entries; with slip or zero-gradient walls it
+// filters the layer next to a wall without slowing a flow along it.
 #include "inputErrorOf.H"
 #include "io/dictionary.H"
 #include "neighbour/neighbourList.H"
@@ -156,6 +156,11 @@ TEST(leastSquaresLaplacianFilter, slipWallsFilterTheLayerNextToAWall)
     }
     EXPECT_EQ(afterNone, before);
     EXPECT_LT(afterSlip, 0.99 * before);
+    const std::vector<vector> zeroGradient = changeOf(p, "viscosity: 1e-3\nwalls: zeroGradient\n");
+    scalar afterZeroGradient = 0.0;
+    for (std::size_t i = 18 * 3 + 2; i < 18 * 4 - 2; ++i)
+        afterZeroGradient += (p.velocity[i] + zeroGradient[i]).squaredNorm();
+    EXPECT_LT(afterZeroGradient, 0.99 * before);
     // Wall particles are never changed
     for (std::size_t i = 0; i < 18 * 3; ++i) EXPECT_EQ(slip[i], vector::Zero());
 }
@@ -188,6 +193,9 @@ TEST(leastSquaresLaplacianFilter, slipWallsLeaveAFlowAlongAWallAlone)
     EXPECT_LT(std::abs(into[nextToBed].x()), 1e-14);
     // Away from the walls' reach (the Laplacian radius) the flow is uniform: nothing
     EXPECT_LT(into[16 * 7 + 8].norm(), 1e-14);
+    // zeroGradient walls only complete the fit: a uniform flow is left alone, into the wall or not
+    const std::vector<vector> zeroGradient = changeOf(p, "viscosity: 1e-3\nwalls: zeroGradient\n");
+    for (std::size_t i = 0; i < p.size(); ++i) EXPECT_LT(zeroGradient[i].norm(), 1e-14) << "particle " << i;
 }
 
 TEST(leastSquaresLaplacianFilter, checksItsEntries)

@@ -25,15 +25,15 @@ scalar viscosityOf(const dictionary& dict)
 leastSquaresLaplacian::leastSquaresLaplacian(const dictionary& dict, const kernel::discretisation& disc)
     : viscosity_(viscosityOf(dict)),
       fit_(disc.reLaplacian, disc.l0, laplacianModels::leastSquaresFit::conditionLimitEntry(dict)),
-      slipWalls_(dict.getChoice("walls", {"none", "slip"}, "none") == "slip")
+      walls_(dict.getChoice("walls", {"none", "slip", "zeroGradient"}, "none"))
 {
 }
 
 void leastSquaresLaplacian::velocityChange(const particles& p, const neighbourList& list, scalar dt,
                                            std::vector<vector>& du) const
 {
-    if (slipWalls_)
-        slipWallSum(p, list, du);
+    if (walls_ != "none")
+        wallSum(p, list, du);
     else
         sumOverRows(p, list, p.velocity, du,
                     [&](std::size_t i, std::span<const std::int32_t> neighbours, scalar* a)
@@ -45,7 +45,7 @@ void leastSquaresLaplacian::velocityChange(const particles& p, const neighbourLi
     for (vector& change : du) change *= factor;
 }
 
-void leastSquaresLaplacian::slipWallSum(const particles& p, const neighbourList& list, std::vector<vector>& sum) const
+void leastSquaresLaplacian::wallSum(const particles& p, const neighbourList& list, std::vector<vector>& sum) const
 {
     sum.assign(p.size(), vector::Zero());
     forEachParticle(p.size(),
@@ -56,10 +56,11 @@ void leastSquaresLaplacian::slipWallSum(const particles& p, const neighbourList&
                         thread_local std::vector<scalar> a;
                         a.resize(neighbours.size());
                         if (!fit_.coefficients(p, neighbours, i, true, a.data())) return;
-                        // The normal from the walls to i: the mean direction of the wall
+                        // The normal from the walls to i (slip): the mean direction of the wall
                         // neighbours, weighted as the fit weighs them
+                        const bool slip = walls_ == "slip";
                         vector normal = vector::Zero();
-                        for (std::size_t k = 0; k < neighbours.size(); ++k)
+                        for (std::size_t k = 0; slip && k < neighbours.size(); ++k)
                         {
                             if (a[k] == 0.0 || p.type[neighbours[k]] != particleType::wall) continue;
                             const vector fromWall = p.position[i] - p.position[neighbours[k]];
@@ -71,12 +72,12 @@ void leastSquaresLaplacian::slipWallSum(const particles& p, const neighbourList&
                         {
                             if (a[k] == 0.0) continue;
                             const std::int32_t j = neighbours[k];
-                            // u_j - u_i, at the mirrored velocity for a wall
-                            const vector difference =
-                                p.type[j] == particleType::wall
-                                    ? vector(-2.0 * (p.velocity[i] - p.velocity[j]).dot(normal) * normal)
-                                    : vector(p.velocity[j] - p.velocity[i]);
-                            total += a[k] * difference;
+                            // u_j - u_i: for a wall the mirrored velocity's (slip), or zero
+                            // (zeroGradient: the wall only completes the fit)
+                            if (p.type[j] != particleType::wall)
+                                total += a[k] * (p.velocity[j] - p.velocity[i]);
+                            else if (slip)
+                                total -= 2.0 * a[k] * (p.velocity[i] - p.velocity[j]).dot(normal) * normal;
                         }
                         sum[i] = total;
                     });
@@ -85,7 +86,8 @@ void leastSquaresLaplacian::slipWallSum(const particles& p, const neighbourList&
 std::string leastSquaresLaplacian::description() const
 {
     std::ostringstream s;
-    s << "leastSquaresLaplacian (viscosity " << viscosity_ << " m^2/s" << (slipWalls_ ? ", slip walls" : "") << ")";
+    s << "leastSquaresLaplacian (viscosity " << viscosity_ << " m^2/s" << (walls_ == "none" ? "" : ", walls " + walls_)
+      << ")";
     return s.str();
 }
 

@@ -23,11 +23,14 @@ Description
 
     U_j the wall particle's velocity and n_i the unit normal from the walls
     to particle i (the weighted mean of its wall neighbours' directions):
-    zero shear stress and no flow through the wall, so the layer next to a
-    wall is filtered too. In a corner the normal is the two walls' mean, and
-    the mirror there only approximate. Where the fit fails (a stencil cut by the free
-    surface, or by a wall it leaves out, to half or less: the layer next to
-    either) and on free-surface particles it does nothing. The free-surface
+    zero shear stress and no flow through the wall. In a corner the normal
+    is the two walls' mean, and the mirror there only approximate. With
+    `walls: zeroGradient` they enter it at the particle's own velocity,
+    u_j = u_i: they only complete the fit, so the layer next to a wall is
+    filtered by its fluid neighbours and the wall sets no condition at all.
+    Where the fit fails (a stencil cut by the free surface, or by a wall it
+    leaves out, to half or less: the layer next to either) and on
+    free-surface particles it does nothing. The free-surface
     flags are those of the last pressure step (none in a run's first step).
 
     The filter is explicit: nu_f dt / l0^2 must stay well under 0.1 (0.01 at
@@ -39,7 +42,7 @@ Description
           type: leastSquaresLaplacian
           viscosity: 1e-3       # nu_f [m^2/s]
           conditionLimit: 0.2   # the fit's, as the Laplacian model's
-          walls: none           # none | slip: the walls in the fit, at the mirrored velocity
+          walls: none           # none | slip | zeroGradient: the walls in the fit (above)
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -61,12 +64,14 @@ public:
     std::string description() const override;
 
 private:
-    //- du_i / (dt nu_f) with the slip walls' mirrored velocities in the fit
-    void slipWallSum(const particles& p, const neighbourList& list, std::vector<vector>& sum) const;
+    //- du_i / (dt nu_f) with the walls in the fit (slip: at the mirrored velocity; zeroGradient:
+    //  at the particle's own)
+    void wallSum(const particles& p, const neighbourList& list, std::vector<vector>& sum) const;
 
     scalar viscosity_;
     laplacianModels::leastSquaresFit fit_;
-    bool slipWalls_;
+    //- none | slip | zeroGradient
+    std::string walls_;
 };
 
 } // namespace mps::velocityFilters
