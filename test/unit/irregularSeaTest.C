@@ -25,10 +25,12 @@ namespace
 
 constexpr double g = 9.81, depth = 0.2;
 
+//- The `waves` dictionary of these entries (type irregular unless they say)
 irregularSea seaOf(const std::string& entries, const std::filesystem::path& caseDir = ".")
 {
-    return irregularSea::read(dictionary::parse(entries, "constant/waveProperties"), depth, g,
-                              waveTheory::pistonTransfer, caseDir);
+    const std::string text = entries.find("type:") == std::string::npos ? entries + "type: irregular\n" : entries;
+    return irregularSea::read(dictionary::parse(text, "constant/waveProperties"), depth, g, waveTheory::pistonTransfer,
+                              caseDir);
 }
 
 struct measuredSea
@@ -147,6 +149,56 @@ TEST(irregularSea, spectrumFromAFile)
     }
     const std::string bad = test::inputErrorOf([&] { seaOf("spectrum: file\nfile: constant/bad.dat\n", dir); });
     EXPECT_NE(bad.find("bad.dat:2: expected two numbers `f S`"), std::string::npos) << bad;
+}
+
+TEST(irregularSea, replaysASurfaceRecord)
+{
+    // A record of three waves on the bins of its length (N = 1000, dt = 0.02 s: df = 0.05 Hz),
+    // starting at t0 = 5 s on a level of 0.2 m; one component (3.5 Hz) lies outside the band
+    const auto dir = std::filesystem::temp_directory_path() / "mpsIrregularSeaTest.record";
+    std::filesystem::create_directories(dir / "constant");
+    const double f[] = {0.8, 1.1, 1.45, 3.5}, a[] = {0.01, 0.006, 0.003, 0.002}, phase[] = {0.3, 2.0, -1.2, 0.7};
+    auto record = [&](double t, bool all)
+    {
+        double eta = 0.0;
+        for (int n = 0; n < (all ? 4 : 3); ++n) eta += a[n] * std::cos(2 * M_PI * f[n] * t + phase[n]);
+        return eta;
+    };
+    {
+        std::ofstream out(dir / "constant/surface.dat");
+        out.precision(17);
+        out << "# t [s]  eta [m]\n";
+        for (int i = 0; i < 1000; ++i) out << 5.0 + 0.02 * i << " " << 0.2 + record(5.0 + 0.02 * i, true) << "\n";
+    }
+    const irregularSea sea =
+        seaOf("type: surfaceFile\nfile: constant/surface.dat\nfrequencyBand: [0.1, 3]\nrampTime: 0\n", dir);
+    // Every bin of the band is a component; the three waves are where they were put
+    EXPECT_EQ(sea.frequency.size(), 59u); // 0.1 to 3 Hz every 0.05 Hz, both ends
+    EXPECT_NEAR(sea.significantHeight, 4.0 * std::sqrt(0.5 * (1e-4 + 3.6e-5 + 9e-6)), 1e-12);
+    EXPECT_NEAR(sea.peakPeriod, 1.0 / 0.8, 1e-12);
+    // By linear theory the surface at the paddle, sum a cos(omega t + phase + pi/2), is the record
+    // without the component outside the band, on the record's times and after them (it repeats)
+    for (const double t : {5.0, 7.33, 19.98, 25.0 + 3.17})
+    {
+        double eta = 0.0;
+        for (std::size_t n = 0; n < sea.frequency.size(); ++n)
+            eta += sea.amplitude[n] * std::cos(2 * M_PI * sea.frequency[n] * t + sea.phase[n] + 0.5 * M_PI);
+        EXPECT_NEAR(eta, record(t, false), 1e-12) << "t = " << t;
+    }
+    // ... and the paddle moves by each component's stroke
+    const auto signal = sea.signal();
+    double x = 0.0;
+    for (std::size_t n = 0; n < sea.frequency.size(); ++n)
+        x += sea.amplitude[n] / sea.transfer[n] * std::cos(2 * M_PI * sea.frequency[n] * 9.1 + sea.phase[n]);
+    EXPECT_NEAR(signal->value(9.1), x, 1e-14);
+
+    {
+        std::ofstream out(dir / "constant/uneven.dat");
+        out << "0 0\n0.02 0.001\n0.04 0.002\n0.07 0.001\n0.08 0\n0.1 0\n0.12 0\n0.14 0\n0.16 0\n";
+    }
+    const std::string uneven =
+        test::inputErrorOf([&] { seaOf("type: surfaceFile\nfile: constant/uneven.dat\n", dir); });
+    EXPECT_NE(uneven.find("uneven.dat: row 4: the record is not evenly sampled"), std::string::npos) << uneven;
 }
 
 TEST(irregularSea, checksItsEntries)

@@ -70,6 +70,12 @@ TEST(waveTheory, matchesReferenceTable)
         ++rows;
     }
     EXPECT_EQ(rows, 13);
+    // Deep water, where cosh 2kh overflows: the limits 2 and 2 (1 - 1/kh), continuous at kh = 300
+    for (const double kh : {299.0, 301.0, 500.0, 1e4})
+    {
+        EXPECT_NEAR(waveTheory::pistonTransfer(kh), 2.0, 1e-12) << kh;
+        EXPECT_NEAR(waveTheory::flapTransfer(kh), 2.0 * (1.0 - 1.0 / kh), 1e-12) << kh;
+    }
 }
 
 TEST(waveMaker, regularSignalRampAndRate)

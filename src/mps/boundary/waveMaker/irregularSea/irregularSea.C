@@ -5,7 +5,10 @@
 #include "io/dictionary.H"
 
 #include <algorithm>
+#include <unsupported/Eigen/FFT>
+
 #include <cmath>
+#include <complex>
 #include <fstream>
 #include <numbers>
 #include <random>
@@ -95,6 +98,8 @@ scalar interpolate(const twoColumns& table, scalar f)
 irregularSea irregularSea::read(const dictionary& d, scalar depth, scalar g, scalar (*transferFunction)(scalar kh),
                                 const std::filesystem::path& caseDir)
 {
+    if (d.getChoice("type", {"irregular", "surfaceFile"}) == "surfaceFile")
+        return readRecord(d, depth, g, transferFunction, caseDir);
     irregularSea sea;
     sea.depth = depth;
     sea.spectrum = d.getChoice("spectrum", {"JONSWAP", "PiersonMoskowitz", "file"}, "JONSWAP");
@@ -164,16 +169,82 @@ irregularSea irregularSea::read(const dictionary& d, scalar depth, scalar g, sca
     {
         sea.amplitude.push_back(std::sqrt(2.0 * sea.density[n] * sea.df));
         sea.phase.push_back(phaseOf(random));
-        sea.waveNumber.push_back(waveTheory::waveNumber(1.0 / sea.frequency[n], depth, g));
-        sea.transfer.push_back(transferFunction(sea.waveNumber.back() * depth));
     }
-
-    sea.rampTime = d.getOrDefault<double>("rampTime", 2.0 * sea.peakPeriod);
-    if (!(sea.rampTime >= 0.0)) d.fail("rampTime", "keyword 'rampTime': expected a number >= 0 [s]");
-    sea.duration = d.getOrDefault<double>("duration", 0.0);
-    if (!(sea.duration == 0.0 || sea.duration >= 2.0 * sea.rampTime))
-        d.fail("duration", "keyword 'duration': expected 0 (no ramp out) or at least twice rampTime [s]");
+    sea.completeFrom(d, g, transferFunction);
     return sea;
+}
+
+irregularSea irregularSea::readRecord(const dictionary& d, scalar depth, scalar g,
+                                      scalar (*transferFunction)(scalar kh), const std::filesystem::path& caseDir)
+{
+    irregularSea sea;
+    sea.depth = depth;
+    const std::string file = d.get<std::string>("file");
+    sea.spectrum = "surface record " + file;
+    const std::filesystem::path path = caseDir / file;
+    const twoColumns record =
+        readTwoColumns(path, "surface elevation", "`t eta` (time [s], surface elevation at the paddle [m])", "time");
+    const std::size_t samples = record.first.size();
+    const scalar dt = (record.first.back() - record.first.front()) / scalar(samples - 1);
+    for (std::size_t i = 1; i < samples; ++i)
+        if (std::abs(record.first[i] - record.first[i - 1] - dt) > 1e-6 * dt)
+            throw inputError(
+                path.string() + ": row " + std::to_string(i + 1) + ": the record is not evenly sampled (a step of "
+                + std::to_string(record.first[i] - record.first[i - 1]) + " s against " + std::to_string(dt) + " s)");
+    if (samples < 8) throw inputError(path.string() + ": expected at least 8 rows `t eta`");
+    // The record, about its mean, as one period of a sum of bins f_n = n / (N dt): the FFT
+    scalar mean = 0.0;
+    for (const scalar eta : record.second) mean += eta / scalar(samples);
+    std::vector<scalar> eta(samples);
+    for (std::size_t i = 0; i < samples; ++i) eta[i] = record.second[i] - mean;
+    std::vector<std::complex<scalar>> bins;
+    Eigen::FFT<scalar> fft;
+    fft.fwd(bins, eta);
+    sea.df = 1.0 / (scalar(samples) * dt);
+    // The peak of the record's periodogram, for the default band and ramp
+    std::size_t peak = 1;
+    for (std::size_t n = 1; 2 * n < samples; ++n)
+        if (std::norm(bins[n]) > std::norm(bins[peak])) peak = n;
+    std::vector<double> band{0.0, 3.0 * scalar(peak) * sea.df};
+    if (d.found("frequencyBand")) band = d.get<std::vector<double>>("frequencyBand");
+    if (band.size() != 2 || !(band[0] >= 0.0 && band[1] > band[0] && std::isfinite(band[1])))
+        d.fail("frequencyBand", "keyword 'frequencyBand': expected [fmin, fmax] [Hz] with 0 <= fmin < fmax");
+    sea.fmin = band[0];
+    sea.fmax = band[1];
+    // Bins below Nyquist, in the band: eta_n = a_n cos(omega_n (t - t0) + arg c_n), and X's phase
+    // a quarter period behind the surface's (above)
+    const scalar t0 = record.first.front();
+    scalar m0 = 0.0;
+    for (std::size_t n = 1; 2 * n < samples; ++n)
+    {
+        const scalar f = scalar(n) * sea.df;
+        if (f < sea.fmin * (1.0 - 1e-9) || f > sea.fmax * (1.0 + 1e-9)) continue; // the band's ends included
+        const scalar a = 2.0 * std::abs(bins[n]) / scalar(samples);
+        sea.frequency.push_back(f);
+        sea.amplitude.push_back(a);
+        sea.density.push_back(0.5 * a * a / sea.df);
+        sea.phase.push_back(std::arg(bins[n]) - 2.0 * std::numbers::pi * f * t0 - 0.5 * std::numbers::pi);
+        m0 += 0.5 * a * a;
+    }
+    if (!(m0 > 0.0)) d.fail("file", "the record holds no waves in the band");
+    sea.significantHeight = 4.0 * std::sqrt(m0);
+    sea.peakPeriod = 1.0 / (scalar(peak) * sea.df);
+    sea.completeFrom(d, g, transferFunction);
+    return sea;
+}
+
+void irregularSea::completeFrom(const dictionary& d, scalar g, scalar (*transferFunction)(scalar kh))
+{
+    for (const scalar f : frequency)
+    {
+        waveNumber.push_back(waveTheory::waveNumber(1.0 / f, depth, g));
+        transfer.push_back(transferFunction(waveNumber.back() * depth));
+    }
+    rampTime = d.getOrDefault<double>("rampTime", 2.0 * peakPeriod);
+    if (!(rampTime >= 0.0)) d.fail("rampTime", "keyword 'rampTime': expected a number >= 0 [s]");
+    duration = d.getOrDefault<double>("duration", 0.0);
+    if (!(duration == 0.0 || duration >= 2.0 * rampTime))
+        d.fail("duration", "keyword 'duration': expected 0 (no ramp out) or at least twice rampTime [s]");
 }
 
 std::unique_ptr<paddleSignal> irregularSea::signal() const
@@ -191,7 +262,9 @@ std::string irregularSea::text() const
     if (spectrum == "JONSWAP") text << " (gamma " << gamma << ")";
     text << ", Hm0 = " << significantHeight << " m, Tp = " << peakPeriod << " s, h = " << depth
          << " m: " << frequency.size() << " components from " << frequency.front() << " to " << frequency.back()
-         << " Hz (the sea repeats after " << 1.0 / df << " s), seed " << seed << ", ramp " << rampTime << " s";
+         << " Hz (the sea repeats after " << 1.0 / df << " s)";
+    if (spectrum.rfind("surface record", 0) != 0) text << ", seed " << seed;
+    text << ", ramp " << rampTime << " s";
     if (duration > 0.0) text << ", out by " << duration << " s";
     return text.str();
 }
@@ -202,6 +275,7 @@ void irregularSea::writeComponents(const std::filesystem::path& file) const
     std::ofstream out(file);
     if (!out) throw std::runtime_error(file.string() + ": cannot write the sea's components");
     out << "# The components of the paddle's sea: " << text() << "\n"
+        << "# X = sum a / (H/S) cos(2 pi f t + phase); the surface at the paddle sum a cos(2 pi f t + phase + pi/2)\n"
         << "# f [Hz]\tS [m^2/Hz]\ta [m]\tphase [rad]\tk [1/m]\tH/S\n";
     out.precision(17); // round trip
     for (std::size_t n = 0; n < frequency.size(); ++n)
@@ -218,7 +292,6 @@ paddleWaves paddleWaves::read(const dictionary& d, scalar g, scalar (*transferFu
         return {wave.signal(), wave.text(), wave.depth, std::nullopt};
     }
     const dictionary waves = d.subDict("waves");
-    waves.getChoice("type", {"irregular"});
     const scalar depth = positiveEntry(d, "waterDepth");
     irregularSea sea = irregularSea::read(waves, depth, g, transferFunction, caseDir);
     waves.checkUnknownKeys();

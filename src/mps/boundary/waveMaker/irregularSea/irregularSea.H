@@ -3,18 +3,23 @@ Class
     mps::irregularSea
 
 Description
-    An irregular sea as a paddle makes it: a sum of linear waves
-    eta = sum_n a_n cos(omega_n t + phi_n) at the paddle, each component
-    made by its own stroke a_n / (H/S)(k_n h) (the paddle's linear transfer
-    function at the component's k_n), under a (1 - cos) ramp in over
-    rampTime and, when a duration is given, out over the rampTime before it.
+    An irregular sea as a paddle makes it: a sum of linear waves, the paddle
+    moving by X = sum_n (a_n / (H/S)_n) cos(omega_n t + phi_n), each
+    component made by its own stroke (the paddle's linear transfer function
+    H/S at the component's k_n), under a (1 - cos) ramp in over rampTime
+    and, when a duration is given, out over the rampTime before it. By
+    linear theory the surface at the paddle is then
+    eta = sum_n a_n cos(omega_n t + phi_n + pi/2): in phase with the
+    paddle's velocity.
 
     The components lie on the frequencies f_n = n df, df = (fmax - fmin) /
     components, from the first multiple of df at or above fmin, one a bin of
-    the band [fmin, fmax]: the sea repeats after 1/df; a_n = sqrt(2 S(f_n) df) (the deterministic-amplitude,
-random-phase synthesis), the phases phi_n uniform in [0, 2 pi) from a 64-bit Mersenne twister of the seed
-(std::mt19937_64 is the same sequence on every machine, and the phases are built from its integers, not a library's
-    distribution). The spectrum S(f):
+    the band [fmin, fmax]: the sea repeats after 1/df. a_n = sqrt(2 S(f_n)
+    df) (the deterministic-amplitude, random-phase synthesis), the phases
+    phi_n uniform in [0, 2 pi) from a 64-bit Mersenne twister of the seed
+    (std::mt19937_64 is the same sequence on every machine, and the phases
+    are built from its integers, not from a library's distribution). The
+    spectrum S(f):
 
     - JONSWAP (Hasselmann et al. 1973): f^-5 exp(-5/4 (fp/f)^4)
       gamma^exp(-(f - fp)^2 / (2 sigma^2 fp^2)), sigma = 0.07 at f <= fp and
@@ -23,6 +28,13 @@ random-phase synthesis), the phases phi_n uniform in [0, 2 pi) from a 64-bit Mer
     - file: S(f) [m^2/Hz] from a file of rows `f S` (linear between rows,
       zero outside them; not scaled), the band the file's first and last
       frequency unless frequencyBand is given.
+
+    `type: surfaceFile` replays a record of the surface at the paddle, rows
+    `t eta` (evenly sampled, `#` comments): its FFT (Eigen) about its mean
+    gives the components on the bins f_n = n / (N dt) within frequencyBand
+    [Hz] (default (0, 3 fp], fp the record's peak), with the amplitudes and
+    phases that give back the record at the paddle by linear theory, one
+    period of the record repeating; the ramp as above (default 2 Tp).
 
     Usage (constant/waveProperties)
         waveMaker:
@@ -41,6 +53,7 @@ random-phase synthesis), the phases phi_n uniform in [0, 2 pi) from a 64-bit Mer
             seed: 1
             rampTime: 2.0              # [s], default 2 Tp
             duration: 0                # [s]: the ramp out ends here; 0: no ramp out
+          # or waves: {type: surfaceFile, file: constant/surface.dat, frequencyBand: [0.2, 3]}
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -98,7 +111,7 @@ struct irregularSea
     //- Per component: f_n [Hz], S(f_n) [m^2/Hz], a_n [m], phi_n, k_n [1/m], H/S
     std::vector<scalar> frequency, density, amplitude, phase, waveNumber, transfer;
 
-    //- The `waves` dictionary (type irregular) of a paddle in depth h
+    //- The `waves` dictionary (type irregular or surfaceFile) of a paddle in depth h
     static irregularSea read(const dictionary& waves, scalar depth, scalar g, scalar (*transferFunction)(scalar kh),
                              const std::filesystem::path& caseDir);
 
@@ -107,6 +120,13 @@ struct irregularSea
 
     //- The paddle's signal: X = sum_n a_n / (H/S)_n cos(omega_n t + phi_n) under the ramps
     std::unique_ptr<paddleSignal> signal() const;
+
+    //- A surface record replayed (type surfaceFile)
+    static irregularSea readRecord(const dictionary& waves, scalar depth, scalar g,
+                                   scalar (*transferFunction)(scalar kh), const std::filesystem::path& caseDir);
+
+    //- Each component's k_n and H/S, and the ramp's entries
+    void completeFrom(const dictionary& waves, scalar g, scalar (*transferFunction)(scalar kh));
 
     //- The components as a table (rows f S a phi k H/S, `#` header): the target spectrum that
     //  mpsWaveAnalysis draws over the measured ones

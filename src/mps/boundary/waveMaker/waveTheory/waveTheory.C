@@ -26,10 +26,19 @@ scalar waveNumber(scalar period, scalar depth, scalar g)
     return k;
 }
 
-scalar pistonTransfer(scalar kh) { return 2.0 * (std::cosh(2.0 * kh) - 1.0) / (std::sinh(2.0 * kh) + 2.0 * kh); }
+// Past kh = 300 cosh 2kh overflows (at about 2kh = 710); the deep-water limits differ from the
+// formulas by e^-600 there.
+constexpr scalar deepWater = 300.0;
+
+scalar pistonTransfer(scalar kh)
+{
+    if (kh > deepWater) return 2.0;
+    return 2.0 * (std::cosh(2.0 * kh) - 1.0) / (std::sinh(2.0 * kh) + 2.0 * kh);
+}
 
 scalar flapTransfer(scalar kh)
 {
+    if (kh > deepWater) return 2.0 * (1.0 - 1.0 / kh);
     return 4.0 * std::sinh(kh) / kh * (kh * std::sinh(kh) - std::cosh(kh) + 1.0) / (std::sinh(2.0 * kh) + 2.0 * kh);
 }
 
