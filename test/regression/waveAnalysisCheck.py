@@ -11,7 +11,11 @@ A JONSWAP sea (Hm0 = 0.05 m, Tp = 1.2 s, gamma 3.3, in 0.2 m of water; 200 compo
    within half the smoothing width (the default: 7 bins, a tenth of fp; smoothing moves the peak of
    the skewed JONSWAP shape towards lower f);
 2. without it: each gauge's Hm0 within 1 % of 0.05 m, and H1/3 by zero down-crossing within 10 % of
-   Hm0 (a narrow-band sea: H1/3 is about 0.95 Hm0).
+   Hm0 (a narrow-band sea: H1/3 is about 0.95 Hm0); and the same with every tenth row 0.3 steps late
+   (interpolated onto the even grid): Hm0 within 1 %;
+3. an overtopping record of three events (2, 5 and 1 l/m, the second spread over 0.3 s) beside the
+   reflected sea: q, the number of events and the largest volume exactly, and q / sqrt(g Hm0^3) of
+   the incident Hm0.
 Prints each check and PASS or FAIL; exits 1 on a failure.
 """
 import math
@@ -48,11 +52,14 @@ def sea():
     return f, amplitude, phase, df
 
 
-def write_record(path, reflection):
+def write_record(path, reflection, jitter=0.0):
+    """The gauges' record; with jitter, every tenth row written that many steps late (as a run
+    writes at the first step past a write time)."""
     f, a, phase, df = sea()
     k = np.array([wave_number(v) for v in f])
     dt = 0.02
     t = dt * np.arange(int(round(1 / df / dt)))
+    t[5::10] += jitter * dt
     columns = []
     for x in GAUGES:
         eta = np.zeros_like(t)
@@ -109,12 +116,37 @@ def main():
         present = os.path.exists(os.path.join(case, 'postProcessing', 'waveAnalysis', name))
         check(f'{name} written', float(present), 1.0, 0.0)
 
+    # Overtopping: three events, rows every 0.01 s as the function object writes them
+    t = 0.01 * np.arange(9600)
+    volume = 0.002 * (t >= 10.0) + 0.005 * np.clip((t - 20.0) / 0.3, 0.0, 1.0) + 0.001 * (t >= 30.0)
+    volume = np.round(volume / 1e-4) * 1e-4  # whole particles of l0^2 = 1e-4 m^2
+    path = os.path.join(case, 'postProcessing', 'overtopping', '0', 'overtopping.dat')
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, 'w') as out:
+        out.write('# a synthetic record\n# Time [s]\trate [m^2/s]\tvolume [m^2]\tparticles [-]\n')
+        np.savetxt(out, np.column_stack([t, np.zeros_like(t), volume, volume / 1e-4]), fmt='%.10g', delimiter='\t')
+    text, _ = analyse(tool, case, ['-reflection', '1.0,1.17,1.4', '-band', '0.4,2.6', '-overtopping', '-gap', '1'])
+    found = re.search(r'q = ([0-9.e+-]+) m\^2/s .*; ([0-9]+) events .* the largest ([0-9.e+-]+) m\^2', text)
+    if not found:
+        sys.exit('FAIL: no overtopping line in the output')
+    q = float(found.group(1))
+    check('q [m^2/s]', q, 0.008 / 95.99, 1e-4 * 0.008 / 95.99)
+    check('overtopping events', float(found.group(2)), 3.0, 0.0)
+    check('largest event [m^2]', float(found.group(3)), 0.005, 1e-9)
+    dimensionless = re.search(r'q / sqrt\(g Hm0\^3\) = ([0-9.e+-]+)', text)
+    check('q / sqrt(g Hm0^3)', float(dimensionless.group(1)), q / math.sqrt(G * HM0 ** 3), 1e-3 * q / math.sqrt(G * HM0 ** 3))
+
     case = os.path.join(work, 'incident')
     write_record(os.path.join(case, 'postProcessing', 'gauges', '0', 'surfaceHeight.dat'), 0.0)
     _, rows = analyse(tool, case, [])
     for row in rows:
         check(f'Hm0 at x = {row[0]:g} m [m]', row[2], HM0, 0.01 * HM0)
         check(f'H1/3 / Hm0 at x = {row[0]:g} m', row[5] / row[2], 0.95, 0.095)
+    case = os.path.join(work, 'offGrid')
+    write_record(os.path.join(case, 'postProcessing', 'gauges', '0', 'surfaceHeight.dat'), 0.0, jitter=0.3)
+    _, rows = analyse(tool, case, [])
+    for row in rows:
+        check(f'Hm0 at x = {row[0]:g} m, rows off the grid [m]', row[2], HM0, 0.01 * HM0)
     print('PASS (waveAnalysis)' if failures == 0 else f'FAIL: {failures} checks')
     return 1 if failures else 0
 

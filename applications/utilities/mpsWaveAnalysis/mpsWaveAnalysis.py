@@ -4,6 +4,7 @@ and reflected waves.
 
     mpsWaveAnalysis [CASE=. | -case CASE] [-start T0] [-end T1] [-gauges FILE] [-reflection X,X[,X...]]
                     [-depth H] [-band FMIN,FMAX] [-smooth N] [-target FILE] [-output DIR]
+                    [-overtopping [FILE]] [-gap G] [-freeboard RC]
 
 Reads the surface heights of the waveGauges function object (FILE, default
 CASE/postProcessing/gauges/0/surfaceHeight.dat; the gauges' x from its header) over [T0, T1)
@@ -29,6 +30,15 @@ CASE/postProcessing/waveAnalysis):
                             condition number over 10, e.g. two gauges half a wavelength apart) are
                             left out. Hm0 of each, and R = sqrt(m0_R / m0_I), over the band
                             (default [0.5, 2] fp, fp from the first of these gauges; -band in Hz)
+
+  overtopping.dat           with -overtopping: the overtopping function object's volume (FILE,
+                            default CASE/postProcessing/overtopping/0/overtopping.dat) over the
+                            window: the mean discharge q [m^2/s, l/s per m], the overtopping events
+                            (volume counted with no gap of G s or more, default half the first
+                            gauge's Tz: about one a wave) with their volumes, the largest; and
+                            against the sea, Hm0 the incident one with -reflection (else the first
+                            gauge's): q / sqrt(g Hm0^3), and with -freeboard Rc / Hm0 (EurOtop's
+                            dimensionless discharge and freeboard)
 
 It prints the tables too. numpy's FFT; matplotlib for the figures.
 """
@@ -64,17 +74,25 @@ def read_gauges(path):
 
 
 def window(t, y, start, end, path):
-    """The rows within [start, end), checked to be evenly sampled; returns t, y and dt."""
+    """The rows within [start, end) on an even grid: returns t, y and dt. Rows a run wrote at the
+    first step past each write time (writeControl runTime, the step shortened) lie off the grid by
+    up to a step: they are interpolated onto it, linearly, and the tool says so."""
     keep = (t >= start - 1e-9) & (t < end - 1e-9)
     t, y = t[keep], y[keep]
     if len(t) < 16:
-        sys.exit(f'mpsWaveAnalysis: {path}: {len(t)} rows in [{start}, {end}] s; at least 16 are needed')
+        sys.exit(f'mpsWaveAnalysis: {path}: {len(t)} rows in [{start}, {end}) s; at least 16 are needed')
     steps = np.diff(t)
     dt = float(np.median(steps))
     if np.max(np.abs(steps - dt)) > 1e-6 * dt + 1e-9:
-        worst = int(np.argmax(np.abs(steps - dt)))
-        sys.exit(f'mpsWaveAnalysis: {path}: the gauges are not evenly sampled (step {steps[worst]:g} s at '
-                 f't = {t[worst]:g} s against {dt:g} s); write them with writeControl runTime')
+        if np.min(steps) <= 0.0 or np.max(steps) > 3.0 * dt:
+            worst = int(np.argmax(np.abs(steps - dt)))
+            sys.exit(f'mpsWaveAnalysis: {path}: a step of {steps[worst]:g} s at t = {t[worst]:g} s against the '
+                     f'usual {dt:g} s: write the gauges with writeControl runTime')
+        grid = t[0] + dt * np.arange(int(math.floor((t[-1] - t[0]) / dt + 1e-9)) + 1)
+        print(f'mpsWaveAnalysis: {path}: rows off the even grid of {dt:g} s by up to '
+              f'{np.max(np.abs(steps - dt)):.3g} s; interpolated onto it', file=sys.stderr)
+        y = np.column_stack([np.interp(grid, t, column) for column in y.T])
+        t = grid
     return t, y, dt
 
 
@@ -159,6 +177,28 @@ def reflection(xs, etas, dt, depth, band):
     return np.array(rows).reshape(-1, 3), left_out
 
 
+def overtopping_events(path, start, end, gap):
+    """The window's mean discharge and the events of an overtopping.dat: (q, [(t0, t1, volume)])."""
+    try:
+        data = np.loadtxt(path, comments='#', ndmin=2)
+    except OSError as error:
+        sys.exit(f'mpsWaveAnalysis: cannot read the overtopping file {path}: {error.strerror}')
+    t, volume = data[:, 0], data[:, 2]
+    keep = (t >= start - 1e-9) & (t < end - 1e-9)
+    if keep.sum() < 2:
+        sys.exit(f'mpsWaveAnalysis: {path}: fewer than two rows in [{start:g}, {end:g}) s')
+    t, volume = t[keep], volume[keep]
+    q = (volume[-1] - volume[0]) / (t[-1] - t[0])
+    events = []
+    for i in np.nonzero(np.diff(volume) > 0.0)[0]:
+        added = volume[i + 1] - volume[i]
+        if events and t[i + 1] - events[-1][1] < gap:
+            events[-1] = (events[-1][0], t[i + 1], events[-1][2] + added)
+        else:
+            events.append((t[i + 1], t[i + 1], added))
+    return q, t[0], t[-1], events
+
+
 def read_target(path):
     if not path or not os.path.exists(path):
         return None
@@ -222,6 +262,9 @@ def main(argv=None):
     parser.add_argument('-smooth', type=int, default=0, help='bins of the smoothed spectrum (default: auto)')
     parser.add_argument('-target')
     parser.add_argument('-output')
+    parser.add_argument('-overtopping', nargs='?', const='', help='the overtopping file (default: the case\'s)')
+    parser.add_argument('-gap', type=float, help='the quiet time that separates overtopping events [s]')
+    parser.add_argument('-freeboard', type=float, help='Rc [m], for Rc / Hm0')
     args = parser.parse_args(argv)
     if args.caseOption:
         args.case = args.caseOption
@@ -281,6 +324,25 @@ def main(argv=None):
             f.write(summary)
             np.savetxt(f, reflected, fmt='%.6g', delimiter='\t')
         print(summary.rstrip('\n').split('\n# f')[0])
+
+    if args.overtopping is not None:
+        path = args.overtopping or os.path.join(args.case, 'postProcessing', 'overtopping', '0', 'overtopping.dat')
+        gap = args.gap if args.gap else 0.5 * table[0]['Tz']
+        q, first, last, events = overtopping_events(path, args.start, args.end, gap)
+        hm0, source = ((4 * math.sqrt(m0_incident), 'incident') if reflected is not None
+                       else (table[0]['Hm0'], f'at x = {xs[0]:g} m'))
+        volumes = [v for _, _, v in events]
+        summary = (f'# Overtopping over [{first:g}, {last:g}] s ({path}): q = {q:.6g} m^2/s = {1000 * q:.4g} l/s per m; '
+                   f'{len(events)} events (separated by {gap:.3g} s or more), the largest '
+                   f'{max(volumes) if volumes else 0.0:.6g} m^2 = {1000 * max(volumes) if volumes else 0.0:.4g} l/m\n'
+                   f'# Hm0 = {hm0:.6f} m ({source}): q / sqrt(g Hm0^3) = {q / math.sqrt(G * hm0 ** 3):.4g}'
+                   + (f', Rc / Hm0 = {args.freeboard / hm0:.4g}' if args.freeboard else '') + '\n'
+                   '# start [s]\tend [s]\tvolume [m^2]\n')
+        with open(os.path.join(output, 'overtopping.dat'), 'w') as f:
+            f.write(summary)
+            for event in events:
+                f.write('%.6g\t%.6g\t%.6g\n' % event)
+        print(summary.rstrip('\n').rsplit('\n', 1)[0])
 
     target = read_target(args.target or os.path.join(args.case, 'postProcessing', 'waveMaker', 'targetSpectrum.dat'))
     figures(output, xs, table, spectra, target, reflected)
