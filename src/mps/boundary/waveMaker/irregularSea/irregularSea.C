@@ -93,6 +93,16 @@ scalar interpolate(const twoColumns& table, scalar f)
     return (1.0 - s) * table.second[i - 1] + s * table.second[i];
 }
 
+//- The `frequencyBand` entry [fmin, fmax], checked, or the default
+std::vector<double> bandEntry(const dictionary& d, const std::vector<double>& defaultBand)
+{
+    if (!d.found("frequencyBand")) return defaultBand;
+    const std::vector<double> band = d.get<std::vector<double>>("frequencyBand");
+    if (band.size() != 2 || !(band[0] >= 0.0 && band[1] > band[0] && std::isfinite(band[1])))
+        d.fail("frequencyBand", "keyword 'frequencyBand': expected [fmin, fmax] with 0 <= fmin < fmax");
+    return band;
+}
+
 } // namespace
 
 irregularSea irregularSea::read(const dictionary& d, scalar depth, scalar g, scalar (*transferFunction)(scalar kh),
@@ -129,9 +139,7 @@ irregularSea irregularSea::read(const dictionary& d, scalar depth, scalar g, sca
     // The band: in units of fp for a parametric spectrum, in Hz (default: the file's rows) for a file
     std::vector<double> band =
         fromFile ? std::vector<double>{table.first.front(), table.first.back()} : std::vector<double>{0.5, 3.0};
-    if (d.found("frequencyBand")) band = d.get<std::vector<double>>("frequencyBand");
-    if (band.size() != 2 || !(band[0] >= 0.0 && band[1] > band[0] && std::isfinite(band[1])))
-        d.fail("frequencyBand", "keyword 'frequencyBand': expected [fmin, fmax] with 0 <= fmin < fmax");
+    band = bandEntry(d, band);
     const scalar unit = fromFile ? 1.0 : 1.0 / sea.peakPeriod;
     sea.fmin = band[0] * unit;
     sea.fmax = band[1] * unit;
@@ -206,9 +214,7 @@ irregularSea irregularSea::readRecord(const dictionary& d, scalar depth, scalar 
     for (std::size_t n = 1; 2 * n < samples; ++n)
         if (std::norm(bins[n]) > std::norm(bins[peak])) peak = n;
     std::vector<double> band{0.0, 3.0 * scalar(peak) * sea.df};
-    if (d.found("frequencyBand")) band = d.get<std::vector<double>>("frequencyBand");
-    if (band.size() != 2 || !(band[0] >= 0.0 && band[1] > band[0] && std::isfinite(band[1])))
-        d.fail("frequencyBand", "keyword 'frequencyBand': expected [fmin, fmax] [Hz] with 0 <= fmin < fmax");
+    band = bandEntry(d, band);
     sea.fmin = band[0];
     sea.fmax = band[1];
     // Bins below Nyquist, in the band: eta_n = a_n cos(omega_n (t - t0) + arg c_n), and X's phase
