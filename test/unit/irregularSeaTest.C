@@ -257,4 +257,21 @@ TEST(irregularSea, aPistonMakesTheSeaOfItsWavesEntry)
                            {".", p, 0.0, g});
         });
     EXPECT_NE(both.find("waveHeight"), std::string::npos) << both;
+
+    // A flap makes the same sea through its own transfer function, tan theta = X / h
+    const auto flap = waveMaker::New(
+        dictionary::parse("waveMaker:\n  type: flap\n  paddle: paddle\n  waterDepth: 0.2\n  hinge: [0, 0]\n"
+                          "  waves: {type: irregular, significantWaveHeight: 0.05, peakPeriod: 1.2,\n"
+                          "          components: 200, seed: 42, rampTime: 3}\n",
+                          "constant/waveProperties"),
+        {".", p, 0.0, g});
+    ASSERT_TRUE(flap->sea());
+    EXPECT_EQ(flap->sea()->phase, sea.phase);
+    EXPECT_EQ(flap->sea()->transfer[7], waveTheory::flapTransfer(sea.waveNumber[7] * depth));
+    double x = 0.0;
+    for (std::size_t n = 0; n < sea.frequency.size(); ++n)
+        x += sea.amplitude[n] / flap->sea()->transfer[n] * std::cos(2 * M_PI * sea.frequency[n] * 7.3 + sea.phase[n]);
+    EXPECT_NEAR(flap->signal().value(7.3), x, 1e-14);
+    const vector moved = flap->position(vector(0.0, 0.2), 7.3); // the paddle at the still-water level
+    EXPECT_NEAR(moved.x(), 0.2 * std::sin(std::atan(x / 0.2)), 1e-14);
 }
