@@ -258,6 +258,17 @@ TEST(irregularSea, aPistonMakesTheSeaOfItsWavesEntry)
         });
     EXPECT_NE(both.find("waveHeight"), std::string::npos) << both;
 
+    // A restart from the displaced paddle (a new maker from the particles at t = 7.3 s) continues
+    // the same motion: the sea is a function of time alone
+    particles displaced = p;
+    maker->move(displaced, 7.3);
+    const auto restarted = waveMaker::New(d, {".", displaced, 7.3, g});
+    particles again = displaced;
+    restarted->move(again, 11.9);
+    maker->move(displaced, 11.9);
+    EXPECT_NEAR((again.position[0] - displaced.position[0]).norm(), 0.0, 1e-15);
+    EXPECT_EQ(again.velocity[0], displaced.velocity[0]);
+
     // A flap makes the same sea through its own transfer function, tan theta = X / h
     const auto flap = waveMaker::New(
         dictionary::parse("waveMaker:\n  type: flap\n  paddle: paddle\n  waterDepth: 0.2\n  hinge: [0, 0]\n"
