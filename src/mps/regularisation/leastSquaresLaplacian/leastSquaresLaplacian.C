@@ -20,32 +20,57 @@ scalar viscosityOf(const dictionary& dict)
     return nu;
 }
 
+leastSquaresLaplacian::wallTreatment wallsOf(const std::string& name)
+{
+    if (name == "slip") return leastSquaresLaplacian::wallTreatment::slip;
+    if (name == "zeroGradient") return leastSquaresLaplacian::wallTreatment::zeroGradient;
+    return leastSquaresLaplacian::wallTreatment::none;
+}
+
+const char* nameOf(leastSquaresLaplacian::wallTreatment walls)
+{
+    switch (walls)
+    {
+    case leastSquaresLaplacian::wallTreatment::slip:
+        return "slip";
+    case leastSquaresLaplacian::wallTreatment::zeroGradient:
+        return "zeroGradient";
+    default:
+        return "none";
+    }
+}
+
 } // namespace
 
 leastSquaresLaplacian::leastSquaresLaplacian(const dictionary& dict, const kernel::discretisation& disc)
     : viscosity_(viscosityOf(dict)),
       fit_(disc.reLaplacian, disc.l0, laplacianModels::leastSquaresFit::conditionLimitEntry(dict)),
-      walls_(dict.getChoice("walls", {"none", "slip", "zeroGradient"}, "none"))
+      walls_(wallsOf(dict.getChoice("walls", {"none", "slip", "zeroGradient"}, "none")))
 {
 }
 
 void leastSquaresLaplacian::velocityChange(const particles& p, const neighbourList& list, scalar dt,
                                            std::vector<vector>& du) const
 {
-    if (walls_ != "none")
-        wallSum(p, list, du);
+    if (walls_ == wallTreatment::slip)
+        slipWallSum(p, list, du);
     else
+        // zeroGradient: the walls complete the fit, and their terms u_j - u_i are zero
         sumOverRows(p, list, p.velocity, du,
                     [&](std::size_t i, std::span<const std::int32_t> neighbours, scalar* a)
                     {
                         if (p.type[i] != particleType::fluid || p.freeSurface[i]) return false;
-                        return fit_.coefficients(p, neighbours, i, false, a);
+                        const bool withWalls = walls_ == wallTreatment::zeroGradient;
+                        if (!fit_.coefficients(p, neighbours, i, withWalls, a)) return false;
+                        for (std::size_t k = 0; withWalls && k < neighbours.size(); ++k)
+                            if (p.type[neighbours[k]] == particleType::wall) a[k] = 0.0;
+                        return true;
                     });
     const scalar factor = dt * viscosity_;
     for (vector& change : du) change *= factor;
 }
 
-void leastSquaresLaplacian::wallSum(const particles& p, const neighbourList& list, std::vector<vector>& sum) const
+void leastSquaresLaplacian::slipWallSum(const particles& p, const neighbourList& list, std::vector<vector>& sum) const
 {
     sum.assign(p.size(), vector::Zero());
     forEachParticle(p.size(),
@@ -56,11 +81,10 @@ void leastSquaresLaplacian::wallSum(const particles& p, const neighbourList& lis
                         thread_local std::vector<scalar> a;
                         a.resize(neighbours.size());
                         if (!fit_.coefficients(p, neighbours, i, true, a.data())) return;
-                        // The normal from the walls to i (slip): the mean direction of the wall
+                        // The normal from the walls to i: the mean direction of the wall
                         // neighbours, weighted as the fit weighs them
-                        const bool slip = walls_ == "slip";
                         vector normal = vector::Zero();
-                        for (std::size_t k = 0; slip && k < neighbours.size(); ++k)
+                        for (std::size_t k = 0; k < neighbours.size(); ++k)
                         {
                             if (a[k] == 0.0 || p.type[neighbours[k]] != particleType::wall) continue;
                             const vector fromWall = p.position[i] - p.position[neighbours[k]];
@@ -72,11 +96,10 @@ void leastSquaresLaplacian::wallSum(const particles& p, const neighbourList& lis
                         {
                             if (a[k] == 0.0) continue;
                             const std::int32_t j = neighbours[k];
-                            // u_j - u_i: for a wall the mirrored velocity's (slip), or zero
-                            // (zeroGradient: the wall only completes the fit)
+                            // u_j - u_i, at the mirrored velocity for a wall
                             if (p.type[j] != particleType::wall)
                                 total += a[k] * (p.velocity[j] - p.velocity[i]);
-                            else if (slip)
+                            else
                                 total -= 2.0 * a[k] * (p.velocity[i] - p.velocity[j]).dot(normal) * normal;
                         }
                         sum[i] = total;
@@ -86,8 +109,8 @@ void leastSquaresLaplacian::wallSum(const particles& p, const neighbourList& lis
 std::string leastSquaresLaplacian::description() const
 {
     std::ostringstream s;
-    s << "leastSquaresLaplacian (viscosity " << viscosity_ << " m^2/s" << (walls_ == "none" ? "" : ", walls " + walls_)
-      << ")";
+    s << "leastSquaresLaplacian (viscosity " << viscosity_ << " m^2/s"
+      << (walls_ == wallTreatment::none ? "" : std::string(", walls ") + nameOf(walls_)) << ")";
     return s.str();
 }
 

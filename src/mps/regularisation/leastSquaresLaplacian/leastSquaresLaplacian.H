@@ -55,6 +55,14 @@ namespace mps::velocityFilters
 class leastSquaresLaplacian : public velocityFilter
 {
 public:
+    //- The `walls` entry
+    enum class wallTreatment
+    {
+        none,
+        slip,
+        zeroGradient
+    };
+
     leastSquaresLaplacian(const dictionary& dict, const kernel::discretisation& disc);
 
     void velocityChange(const particles& p, const neighbourList& list, scalar dt,
@@ -64,14 +72,12 @@ public:
     std::string description() const override;
 
 private:
-    //- du_i / (dt nu_f) with the walls in the fit (slip: at the mirrored velocity; zeroGradient:
-    //  at the particle's own)
-    void wallSum(const particles& p, const neighbourList& list, std::vector<vector>& sum) const;
+    //- du_i / (dt nu_f) with the walls in the fit at the mirrored velocity
+    void slipWallSum(const particles& p, const neighbourList& list, std::vector<vector>& sum) const;
 
     scalar viscosity_;
     laplacianModels::leastSquaresFit fit_;
-    //- none | slip | zeroGradient
-    std::string walls_;
+    wallTreatment walls_;
 };
 
 } // namespace mps::velocityFilters
