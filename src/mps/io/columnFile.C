@@ -2,12 +2,26 @@
 
 #include "io/dictionary.H"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
 namespace mps
 {
+
+std::size_t twoColumns::segment(scalar x) const
+{
+    const std::size_t above = std::upper_bound(first.begin(), first.end(), x) - first.begin();
+    return std::min(above, first.size() - 1) - 1;
+}
+
+scalar twoColumns::interpolate(scalar x) const
+{
+    const std::size_t i = segment(x);
+    const scalar s = (x - first[i]) / (first[i + 1] - first[i]);
+    return (1.0 - s) * second[i] + s * second[i + 1];
+}
 
 twoColumns readTwoColumns(const std::filesystem::path& file, const std::string& what, const std::string& row,
                           const std::string& firstName)

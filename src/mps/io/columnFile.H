@@ -19,6 +19,13 @@ namespace mps
 struct twoColumns
 {
     std::vector<scalar> first, second;
+
+    //- The row i such that first[i] <= x < first[i + 1] (the last segment at x = first.back());
+    //  for x within [first.front(), first.back()]
+    std::size_t segment(scalar x) const;
+
+    //- second, linear in first between rows; for x within [first.front(), first.back()]
+    scalar interpolate(scalar x) const;
 };
 
 //- The rows of file; what names the file in a message ("paddle motion"), row the row as the

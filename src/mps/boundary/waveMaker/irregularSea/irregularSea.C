@@ -86,11 +86,7 @@ scalar phaseOf(std::mt19937_64& random) { return 2.0 * std::numbers::pi * scalar
 //- S(f) linear between the file's rows, zero outside them
 scalar interpolate(const twoColumns& table, scalar f)
 {
-    if (f < table.first.front() || f > table.first.back()) return 0.0;
-    const std::size_t i = std::min<std::size_t>(
-        std::upper_bound(table.first.begin(), table.first.end(), f) - table.first.begin(), table.first.size() - 1);
-    const scalar s = (f - table.first[i - 1]) / (table.first[i] - table.first[i - 1]);
-    return (1.0 - s) * table.second[i - 1] + s * table.second[i];
+    return f < table.first.front() || f > table.first.back() ? 0.0 : table.interpolate(f);
 }
 
 //- The `frequencyBand` entry [fmin, fmax], checked, or the default

@@ -3,32 +3,28 @@
 #include "io/columnFile.H"
 #include "io/dictionary.H"
 
-#include <algorithm>
-
 namespace mps
 {
 
 tableSignal::tableSignal(const std::filesystem::path& file)
+    : table_(readTwoColumns(file, "paddle motion", "`t X` (time [s], paddle displacement [m])", "time"))
 {
-    twoColumns table = readTwoColumns(file, "paddle motion", "`t X` (time [s], paddle displacement [m])", "time");
-    t_ = std::move(table.first);
-    x_ = std::move(table.second);
 }
 
 scalar tableSignal::value(scalar t) const
 {
-    if (t <= t_.front()) return x_.front();
-    if (t >= t_.back()) return x_.back();
-    const std::size_t i = std::upper_bound(t_.begin(), t_.end(), t) - t_.begin() - 1;
-    const scalar s = (t - t_[i]) / (t_[i + 1] - t_[i]);
-    return (1.0 - s) * x_[i] + s * x_[i + 1];
+    if (t <= table_.first.front()) return table_.second.front();
+    if (t >= table_.first.back()) return table_.second.back();
+    return table_.interpolate(t);
 }
 
-scalar tableSignal::rate(scalar t) const
+scalar tableSignal::rate(scalar time) const
 {
-    if (t < t_.front() || t >= t_.back()) return 0.0;
-    const std::size_t i = std::upper_bound(t_.begin(), t_.end(), t) - t_.begin() - 1;
-    return (x_[i + 1] - x_[i]) / (t_[i + 1] - t_[i]);
+    const std::vector<scalar>& t = table_.first;
+    const std::vector<scalar>& x = table_.second;
+    if (time < t.front() || time >= t.back()) return 0.0;
+    const std::size_t i = table_.segment(time);
+    return (x[i + 1] - x[i]) / (t[i + 1] - t[i]);
 }
 
 } // namespace mps

@@ -17,6 +17,7 @@ Description
 #pragma once
 
 #include "boundary/waveMaker/piston/piston.H"
+#include "io/columnFile.H"
 
 #include <filesystem>
 #include <vector>
@@ -34,7 +35,7 @@ public:
     scalar rate(scalar t) const override;
 
 private:
-    std::vector<scalar> t_, x_;
+    twoColumns table_;
 };
 
 } // namespace mps
