@@ -131,18 +131,19 @@ def smoothing_bins(f, density, bins):
 
 
 def statistics(t, eta, dt, bins):
+    """The gauge's sea-state figures, and its smoothed spectrum (f, S)."""
     f, density, _ = spectrum(eta, dt)
-    bins = smoothing_bins(f, density, bins)
+    density = smoothed(density, smoothing_bins(f, density, bins))
     heights, periods = zero_down_crossing(t, eta)
     third = np.sort(heights)[::-1][:max(1, len(heights) // 3)] if len(heights) else np.array([math.nan])
     return {
         'Hm0': 4.0 * math.sqrt(np.mean(eta ** 2)),
-        'Tp': 1.0 / f[int(np.argmax(smoothed(density, bins)))],
+        'Tp': 1.0 / f[int(np.argmax(density))],
         'waves': len(heights),
         'H1/3': float(np.mean(third)),
         'Hmax': float(heights.max()) if len(heights) else math.nan,
         'Tz': float(np.mean(periods)) if len(periods) else math.nan,
-    }
+    }, (f, density)
 
 
 def wave_number(f, depth):
@@ -279,9 +280,9 @@ def main(argv=None):
 
     table, spectra = [], []
     for eta in etas:
-        table.append(statistics(t, eta, dt, args.smooth))
-        f, density, _ = spectrum(eta, dt)
-        spectra.append((f, smoothed(density, smoothing_bins(f, density, args.smooth))))
+        row, smoothed_spectrum = statistics(t, eta, dt, args.smooth)
+        table.append(row)
+        spectra.append(smoothed_spectrum)
     header = '# x [m]\tmean level [m]\tHm0 [m]\tTp [s]\twaves\tH1/3 [m]\tHmax [m]\tTz [s]'
     lines = [f'# Wave statistics over [{t[0]:g}, {t[-1]:g}] s ({path})', header]
     for x, mean, row in zip(xs, means, table):

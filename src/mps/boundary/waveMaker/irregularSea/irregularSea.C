@@ -168,6 +168,7 @@ irregularSea irregularSea::read(const dictionary& d, scalar depth, scalar g, sca
         const scalar scale = sea.significantHeight * sea.significantHeight / 16.0 / m0;
         for (scalar& s : sea.density) s *= scale;
     }
+    sea.randomPhases = true;
     std::mt19937_64 random(sea.seed);
     for (std::size_t n = 0; n < sea.frequency.size(); ++n)
     {
@@ -265,7 +266,7 @@ std::string irregularSea::text() const
     text << ", Hm0 = " << significantHeight << " m, Tp = " << peakPeriod << " s, h = " << depth
          << " m: " << frequency.size() << " components from " << frequency.front() << " to " << frequency.back()
          << " Hz (the sea repeats after " << 1.0 / df << " s)";
-    if (spectrum.rfind("surface record", 0) != 0) text << ", seed " << seed;
+    if (randomPhases) text << ", seed " << seed;
     text << ", ramp " << rampTime << " s";
     if (duration > 0.0) text << ", out by " << duration << " s";
     return text.str();

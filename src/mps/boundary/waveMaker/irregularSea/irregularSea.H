@@ -106,6 +106,8 @@ struct irregularSea
     scalar significantHeight = 0.0, peakPeriod = 0.0, gamma = 1.0;
     scalar depth = 0.0, rampTime = 0.0, duration = 0.0;
     std::uint64_t seed = 1;
+    //- The phases drawn from the seed (false: a surface record's)
+    bool randomPhases = false;
     //- [Hz]
     scalar fmin = 0.0, fmax = 0.0, df = 0.0;
     //- Per component: f_n [Hz], S(f_n) [m^2/Hz], a_n [m], phi_n, k_n [1/m], H/S
