@@ -25,6 +25,7 @@ find_package(Tpetra REQUIRED)
 find_package(Belos REQUIRED)
 find_package(Ifpack2 REQUIRED)
 find_package(MueLu REQUIRED)
+find_package(Zoltan2 REQUIRED)
 
 add_subdirectory(src/mps)
 add_subdirectory(applications)

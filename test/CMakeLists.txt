@@ -213,3 +213,16 @@ stability_test(sealedTank sealedTank stable)
 # solver warns when it meets such a cluster under the number-density one.
 stability_test(closedTank closedTank stable)
 stability_test(thinSheet thinSheet stable)
+
+# The tests of the distribution over MPI ranks (label `unit`), on 1 to 4 ranks (4 oversubscribes a
+# 2-core machine). mpirun refuses root unless told (CI runs as root).
+add_executable(mpiTests unit/mpi/main.C unit/mpi/distributionTest.C unit/mpi/poissonSystemTest.C)
+target_link_libraries(mpiTests PRIVATE mpsDecomposition mpsPressure GTest::gtest)
+set_target_properties(mpiTests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+foreach(ranks 1 2 3 4)
+  add_test(NAME unit.mpi.np${ranks}
+    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe ${MPIEXEC_PREFLAGS}
+      $<TARGET_FILE:mpiTests> ${MPIEXEC_POSTFLAGS})
+  set_tests_properties(unit.mpi.np${ranks} PROPERTIES LABELS "unit;mpi" PROCESSORS 2 TIMEOUT 300
+    ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+endforeach()

@@ -60,10 +60,13 @@ add_library(mpsCore
   io/timeDirectories.C
   io/columnFile.C
   time/timeControl.C
+  parallel/communicator.C
+  parallel/domainDecomposition.C
+  parallel/particleDistribution.C
 )
 target_include_directories(mpsCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mpsCore PUBLIC Eigen3::Eigen yaml-cpp
-  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML MPI::MPI_CXX)
 # GCC 12 reports a false -Wdangling-pointer inside yaml-cpp 0.7's node/impl.h.
 target_compile_options(mpsCore PUBLIC $<$<CXX_COMPILER_ID:GNU>:-Wno-dangling-pointer>)
 if(OpenMP_CXX_FOUND)
@@ -87,3 +90,10 @@ target_include_directories(mpsPressure SYSTEM PRIVATE
 # Trilinos 13.2 headers declare constructors as template-ids (`X<T>();`), which C++20 rejects;
 # this one translation unit is therefore compiled as C++17.
 set_target_properties(mpsPressure PROPERTIES CXX_STANDARD 17)
+
+# mpsDecomposition: Zoltan2's geometric partitioning, in the one translation unit with its headers.
+add_library(mpsDecomposition parallel/zoltan2Partition.C)
+target_link_libraries(mpsDecomposition PUBLIC mps::core PRIVATE ${Zoltan2_LIBRARIES} MPI::MPI_CXX)
+target_include_directories(mpsDecomposition SYSTEM PRIVATE ${Zoltan2_INCLUDE_DIRS} ${Zoltan2_TPL_INCLUDE_DIRS})
+# The Trilinos 13.2 headers want C++17 (see mpsPressure).
+set_target_properties(mpsDecomposition PROPERTIES CXX_STANDARD 17)

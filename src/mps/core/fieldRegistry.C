@@ -73,4 +73,21 @@ void fieldRegistry::permute(const std::vector<std::int32_t>& order)
     for (const auto& e : entries_) e->permute(order);
 }
 
+void fieldRegistry::pack(const std::vector<std::int32_t>& which, parallel::byteBuffer& out) const
+{
+    for (const auto& e : entries_) e->pack(which, out);
+}
+
+std::size_t fieldRegistry::packedBytesPerParticle() const
+{
+    std::size_t bytes = 0;
+    for (const auto& e : entries_) bytes += e->valueBytes();
+    return bytes;
+}
+
+void fieldRegistry::unpack(parallel::unpacker& in, std::size_t first, std::size_t count)
+{
+    for (const auto& e : entries_) e->unpack(in, first, count);
+}
+
 } // namespace mps

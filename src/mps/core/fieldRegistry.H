@@ -26,6 +26,7 @@ Description
 #pragma once
 
 #include "core/types.H"
+#include "parallel/byteBuffer.H"
 
 #include <algorithm>
 #include <cstdint>
@@ -69,6 +70,50 @@ template <class T> T zeroOf()
         return T(0);
     else
         return T::Zero();
+}
+
+//- The bytes one value packs into
+template <class T> constexpr std::size_t packedSize()
+{
+    if constexpr (std::is_arithmetic_v<T> || std::is_enum_v<T>)
+        return sizeof(T);
+    else
+        return T::SizeAtCompileTime * sizeof(typename T::Scalar);
+}
+
+//- The values of the particles `which`, appended to a buffer (a vector as its nDim scalars: Eigen's
+//  vectors are not trivially copyable, their storage is)
+template <class T>
+void packValues(const std::vector<T>& values, const std::vector<std::int32_t>& which, parallel::byteBuffer& out)
+{
+    if constexpr (std::is_arithmetic_v<T> || std::is_enum_v<T>)
+    {
+        const std::size_t at = out.size();
+        out.resize(at + which.size() * sizeof(T));
+        T* to = reinterpret_cast<T*>(out.data() + at);
+        for (std::size_t k = 0; k < which.size(); ++k) std::memcpy(to + k, &values[which[k]], sizeof(T));
+    }
+    else
+    {
+        using element = typename T::Scalar;
+        constexpr std::size_t n = T::SizeAtCompileTime;
+        const std::size_t at = out.size();
+        out.resize(at + which.size() * n * sizeof(element));
+        char* to = out.data() + at;
+        for (std::size_t k = 0; k < which.size(); ++k)
+            std::memcpy(to + k * n * sizeof(element), values[which[k]].data(), n * sizeof(element));
+    }
+}
+
+//- Read back what packValues wrote into values[first, first + count)
+template <class T>
+void unpackValues(parallel::unpacker& in, std::vector<T>& values, std::size_t first, std::size_t count)
+{
+    if (first + count > values.size()) throw std::logic_error("unpackValues: past the end of a field");
+    if constexpr (std::is_arithmetic_v<T> || std::is_enum_v<T>)
+        in.read(values.data() + first, count);
+    else
+        for (std::size_t k = 0; k < count; ++k) in.read(values[first + k].data(), T::SizeAtCompileTime);
 }
 
 class fieldRegistry
@@ -116,6 +161,15 @@ public:
     void appendZero();
     void permute(const std::vector<std::int32_t>& order);
 
+    // For the particles that go to another rank (parallel/particleDistribution): every field's
+    // values of the particles `which`, appended to out; and read back over [first, first + count)
+    // of a registry with the same fields in the same order (every rank adds them alike)
+    void pack(const std::vector<std::int32_t>& which, parallel::byteBuffer& out) const;
+    void unpack(parallel::unpacker& in, std::size_t first, std::size_t count);
+    std::size_t fieldCount() const { return entries_.size(); }
+    //- The bytes pack() writes a particle
+    std::size_t packedBytesPerParticle() const;
+
 private:
     struct entry
     {
@@ -127,6 +181,9 @@ private:
         virtual void appendZero() = 0;
         virtual void permute(const std::vector<std::int32_t>& order) = 0;
         virtual void zero() = 0;
+        virtual void pack(const std::vector<std::int32_t>& which, parallel::byteBuffer& out) const = 0;
+        virtual void unpack(parallel::unpacker& in, std::size_t first, std::size_t count) = 0;
+        virtual std::size_t valueBytes() const = 0;
         virtual void accept(fieldVisitor& visitor) const = 0;
         std::string name;
         fieldOptions options;
@@ -156,6 +213,15 @@ private:
             for (std::size_t k = 0; k < order.size(); ++k) values[k] = old[order[k]];
         }
         void zero() override { std::fill(values.begin(), values.end(), zeroOf<T>()); }
+        void pack(const std::vector<std::int32_t>& which, parallel::byteBuffer& out) const override
+        {
+            packValues(values, which, out);
+        }
+        void unpack(parallel::unpacker& in, std::size_t first, std::size_t count) override
+        {
+            unpackValues(in, values, first, count);
+        }
+        std::size_t valueBytes() const override { return packedSize<T>(); }
         void accept(fieldVisitor& visitor) const override { visitor.visit(name, options, values); }
     };
 

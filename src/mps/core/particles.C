@@ -1,6 +1,8 @@
 #include "core/particles.H"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 #include <type_traits>
 
 namespace mps
@@ -56,6 +58,49 @@ void particles::permute(const std::vector<std::int32_t>& order)
     permuteField(id, order);
     permuteField(region, order);
     fields.permute(order);
+}
+
+void particles::pack(const std::vector<std::int32_t>& which, parallel::byteBuffer& out) const
+{
+    parallel::pack(out, static_cast<std::uint32_t>(which.size()));
+    parallel::pack(out, static_cast<std::uint32_t>(fields.fieldCount()));
+    packValues(position, which, out);
+    packValues(velocity, which, out);
+    packValues(pressure, which, out);
+    packValues(numberDensity, which, out);
+    packValues(type, which, out);
+    packValues(freeSurface, which, out);
+    packValues(id, which, out);
+    packValues(region, which, out);
+    fields.pack(which, out);
+}
+
+void particles::unpack(parallel::unpacker& in, std::size_t first, std::size_t count)
+{
+    const auto packed = in.read<std::uint32_t>();
+    const auto fieldCount = in.read<std::uint32_t>();
+    if (packed != count || fieldCount != fields.fieldCount())
+    {
+        throw std::logic_error("particles::unpack: " + std::to_string(packed) + " particles of "
+                               + std::to_string(fieldCount) + " registered fields sent, " + std::to_string(count)
+                               + " of " + std::to_string(fields.fieldCount()) + " expected");
+    }
+    unpackValues(in, position, first, count);
+    unpackValues(in, velocity, first, count);
+    unpackValues(in, pressure, first, count);
+    unpackValues(in, numberDensity, first, count);
+    unpackValues(in, type, first, count);
+    unpackValues(in, freeSurface, first, count);
+    unpackValues(in, id, first, count);
+    unpackValues(in, region, first, count);
+    fields.unpack(in, first, count);
+}
+
+std::size_t particles::packedBytes(std::size_t count) const
+{
+    const std::size_t core = packedSize<vector>() * 2 + packedSize<scalar>() * 2 + packedSize<particleType>()
+                             + packedSize<std::uint8_t>() + packedSize<std::int64_t>() + packedSize<std::int32_t>();
+    return 2 * sizeof(std::uint32_t) + count * (core + fields.packedBytesPerParticle());
 }
 
 std::size_t particles::count(particleType t) const

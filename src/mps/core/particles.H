@@ -70,6 +70,15 @@ struct particles
 
     //- Number of particles of one kind
     std::size_t count(particleType t) const;
+
+    //- Every field of the particles `which` (core and registered), appended to out, for another
+    //  rank; the rank that reads it has the same fields (the same case and models)
+    void pack(const std::vector<std::int32_t>& which, parallel::byteBuffer& out) const;
+    //- What pack wrote for `count` particles, over the particles [first, first + count) (the
+    //  particles must be there: resize first to append)
+    void unpack(parallel::unpacker& in, std::size_t first, std::size_t count);
+    //- The bytes pack() writes for `count` particles
+    std::size_t packedBytes(std::size_t count) const;
 };
 
 } // namespace mps

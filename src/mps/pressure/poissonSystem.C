@@ -3,6 +3,7 @@
 #include "core/parallel.H"
 #include "neighbour/neighbourList.H"
 #include "operators/laplacian/laplacianModel/laplacianModel.H"
+#include "parallel/particleDistribution.H"
 #include "pressure/source/ppeSource/ppeSource.H"
 
 #include <algorithm>
@@ -66,11 +67,79 @@ private:
 
 } // namespace
 
+namespace
+{
+
+//- What the ranks agree on for each cluster: its smallest global row (its name), whether it touches
+//  a Dirichlet particle, and its reference candidate (least number density, lowest id)
+struct clusterKeys
+{
+    std::vector<std::int64_t> label;
+    std::vector<std::uint8_t> grounded;
+    std::vector<scalar> referenceDensity;
+    std::vector<std::int64_t> referenceId;
+};
+
+//- Spread the keys over the clusters that cross ranks: each rank combines them over its part of a
+//  cluster (the local trees of `clusters`, halo copies included) and the owners' values go to the
+//  copies, until no rank's values change. Every coupled pair with one end owned is on the rank that
+//  owns it (the halo holds all particles within the Laplacian's radius of the rank's box), so the
+//  result is the clusters over all ranks.
+void spreadOverRanks(clusterKeys& keys, disjointSets& clusters, const std::vector<std::uint8_t>& member,
+                     std::size_t owned, const parallel::particleDistribution& distribution)
+{
+    const std::size_t n = member.size();
+    clusterKeys rootKeys = keys;
+    for (int round = 0;; ++round)
+    {
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (!member[i]) continue;
+            // The root's own key too: a halo copy's may have come from its owner since
+            const auto root = static_cast<std::size_t>(clusters.find(static_cast<std::int32_t>(i)));
+            rootKeys.label[root] = std::min(rootKeys.label[root], keys.label[i]);
+            rootKeys.grounded[root] |= keys.grounded[i];
+            if (keys.referenceDensity[i] < rootKeys.referenceDensity[root]
+                || (keys.referenceDensity[i] == rootKeys.referenceDensity[root]
+                    && keys.referenceId[i] < rootKeys.referenceId[root]))
+            {
+                rootKeys.referenceDensity[root] = keys.referenceDensity[i];
+                rootKeys.referenceId[root] = keys.referenceId[i];
+            }
+        }
+        bool changed = false;
+        for (std::size_t i = 0; i < n; ++i)
+        {
+            if (!member[i]) continue;
+            const auto root = static_cast<std::size_t>(clusters.find(static_cast<std::int32_t>(i)));
+            changed |= i < owned
+                       && (keys.label[i] != rootKeys.label[root] || keys.grounded[i] != rootKeys.grounded[root]
+                           || keys.referenceId[i] != rootKeys.referenceId[root]);
+            keys.label[i] = rootKeys.label[root];
+            keys.grounded[i] = rootKeys.grounded[root];
+            keys.referenceDensity[i] = rootKeys.referenceDensity[root];
+            keys.referenceId[i] = rootKeys.referenceId[root];
+        }
+        if (!distribution.comm().any(changed)) return;
+        distribution.updateHalo(keys.label);
+        distribution.updateHalo(keys.grounded);
+        distribution.updateHalo(keys.referenceDensity);
+        distribution.updateHalo(keys.referenceId);
+        if (round > distribution.comm().size() * 4 + 64)
+            throw std::logic_error("poissonSystem: the clusters over the ranks did not settle");
+    }
+}
+
+} // namespace
+
 poissonSystem assemble(const particles& p, const neighbourList& list, const laplacianModel& laplacian,
                        const ppeSource& source, scalar compressibility, scalar rho, scalar dt,
-                       std::shared_ptr<entryStorage> storage)
+                       std::shared_ptr<entryStorage> storage, const parallel::particleDistribution* distribution)
 {
     const std::size_t n = p.size();
+    const bool distributed = distribution && distribution->comm().parallel();
+    // The particles whose rows have equations: this rank's
+    const std::size_t owned = distributed ? distribution->owned() : n;
     const scalar re = laplacian.radius();
     const scalar re2 = re * re;
     auto isDirichletCandidate = [&](std::size_t i) { return p.freeSurface[i] != 0; };
@@ -120,28 +189,54 @@ poissonSystem assemble(const particles& p, const neighbourList& list, const lapl
                  });
     for (const auto& pairs : crossing)
         for (const auto& [i, j] : pairs) clusters.join(i, j);
-    std::vector<std::uint8_t> clusterGrounded(n, 0);
-    std::vector<std::int32_t> reference(n, -1);
-    for (std::size_t i = 0; i < n; ++i)
+    poissonSystem system;
+    if (!distributed)
     {
-        if (!carriesPressure(i) || dirichlet[i]) continue;
-        const std::int32_t root = clusters.find(static_cast<std::int32_t>(i));
-        clusterGrounded[root] |= touchesDirichlet[i];
-        std::int32_t& r = reference[root];
-        if (r < 0 || p.numberDensity[i] < p.numberDensity[r]
-            || (p.numberDensity[i] == p.numberDensity[r] && p.id[i] < p.id[r]))
+        std::vector<std::uint8_t> clusterGrounded(n, 0);
+        std::vector<std::int32_t> reference(n, -1);
+        for (std::size_t i = 0; i < n; ++i)
         {
-            r = static_cast<std::int32_t>(i);
+            if (!carriesPressure(i) || dirichlet[i]) continue;
+            const std::int32_t root = clusters.find(static_cast<std::int32_t>(i));
+            clusterGrounded[root] |= touchesDirichlet[i];
+            std::int32_t& r = reference[root];
+            if (r < 0 || p.numberDensity[i] < p.numberDensity[r]
+                || (p.numberDensity[i] == p.numberDensity[r] && p.id[i] < p.id[r]))
+            {
+                r = static_cast<std::int32_t>(i);
+            }
+        }
+        for (std::size_t root = 0; root < n; ++root)
+        {
+            if (reference[root] >= 0 && !clusterGrounded[root])
+            {
+                dirichlet[reference[root]] = 1;
+                ++system.referencedClusters;
+            }
         }
     }
-    poissonSystem system;
-    for (std::size_t root = 0; root < n; ++root)
+    else
     {
-        if (reference[root] >= 0 && !clusterGrounded[root])
+        // Named by the particles' ids until the rows are numbered: a cluster's label only has to
+        // be the same on every rank.
+        std::vector<std::uint8_t> unknown(n, 0);
+        clusterKeys keys;
+        keys.label.assign(p.id.begin(), p.id.end());
+        keys.grounded = touchesDirichlet;
+        keys.referenceDensity.assign(p.numberDensity.begin(), p.numberDensity.end());
+        keys.referenceId.assign(p.id.begin(), p.id.end());
+        for (std::size_t i = 0; i < n; ++i) unknown[i] = carriesPressure(i) && !dirichlet[i];
+        spreadOverRanks(keys, clusters, unknown, owned, *distribution);
+        std::int64_t references = 0;
+        for (std::size_t i = 0; i < n; ++i)
         {
-            dirichlet[reference[root]] = 1;
-            ++system.referencedClusters;
+            if (unknown[i] && !keys.grounded[i] && keys.referenceId[i] == p.id[i])
+            {
+                dirichlet[i] = 1;
+                references += i < owned;
+            }
         }
+        system.referencedClusters = static_cast<std::size_t>(distribution->comm().sum(references));
     }
 
     // 2. One row per pressure-carrying particle, in particle order (particles are cell-ordered,
@@ -155,7 +250,22 @@ poissonSystem assemble(const particles& p, const neighbourList& list, const lapl
         system.rowIds.push_back(p.id[i]);
         system.dirichlet.push_back(dirichlet[i]);
     }
-    const std::size_t m = system.particleOf.size();
+    const std::size_t rows = system.particleOf.size();
+    // Rows of this rank's particles first (particle order: the halo copies come after them)
+    const std::size_t m = static_cast<std::size_t>(
+        std::lower_bound(system.particleOf.begin(), system.particleOf.end(), static_cast<std::int32_t>(owned))
+        - system.particleOf.begin());
+    system.ownedRows = m;
+    system.distributed = distributed;
+    if (distributed)
+    {
+        const std::int64_t first = distribution->comm().exclusiveSum(static_cast<std::int64_t>(m));
+        std::vector<std::int64_t> globalRowOf(n, -1);
+        for (std::size_t r = 0; r < m; ++r) globalRowOf[system.particleOf[r]] = first + static_cast<std::int64_t>(r);
+        distribution->updateHalo(globalRowOf);
+        system.globalRow.resize(rows);
+        for (std::size_t r = 0; r < rows; ++r) system.globalRow[r] = globalRowOf[system.particleOf[r]];
+    }
     auto isUnknown = [&](std::int32_t j) { return system.rowOf[j] >= 0 && !dirichlet[j]; };
 
     // 3. Row lengths, then fill: diagonal plus one entry per unknown neighbour.

@@ -24,6 +24,11 @@ Description
     particle of least number density (lowest id on a tie) as a Dirichlet
     reference, p = 0, and the count is reported.
 
+    Over several MPI ranks (parallel/particleDistribution) each rank has the
+    rows of the particles it owns; its halo copies' rows come after them and
+    are columns only (their owners have the equations), numbered with the
+    owners' global row indices. The clusters are then found over all ranks.
+
     The coefficients come from the Laplacian model (laplacianModel), the
     source from the source model (ppeSource). This header holds no Trilinos
     types: the solve is in pressureSolver.
@@ -37,6 +42,10 @@ Description
 
 namespace mps
 {
+namespace parallel
+{
+class particleDistribution;
+}
 class laplacianModel;
 class neighbourList;
 class ppeSource;
@@ -85,18 +94,28 @@ struct poissonSystem
     std::vector<std::int64_t> rowIds;
     //- 1 where the row is the Dirichlet condition p = 0
     std::vector<std::uint8_t> dirichlet;
-    //- Clusters that were given a reference particle
+    //- Clusters that were given a reference particle (over all ranks)
     std::size_t referencedClusters = 0;
+    //- Rows [0, ownedRows) are this rank's equations (all rows in a serial run); the rows after
+    //  them are halo copies, columns only, and have no entries
+    std::size_t ownedRows = 0;
+    //- Over several ranks: every rank solves it together, rows of its own or none
+    bool distributed = false;
+    //- The index of each row among all ranks' rows (empty in a serial run: the row's own index)
+    std::vector<std::int64_t> globalRow;
 
+    //- Rows, halo copies' included
     std::size_t size() const { return particleOf.size(); }
     std::size_t unknowns() const;
 };
 
 //- Assemble from p.freeSurface (the Dirichlet particles) with the coefficients of laplacian and the
 //  right-hand side of source (prepared for this step), alpha the compressibility [1/Pa], into
-//  storage (plain vectors when null)
+//  storage (plain vectors when null); over the ranks of distribution when it is given (collective;
+//  the halo copies' positions, flags and number densities must be their owners')
 poissonSystem assemble(const particles& p, const neighbourList& list, const laplacianModel& laplacian,
                        const ppeSource& source, scalar compressibility, scalar rho, scalar dt,
-                       std::shared_ptr<entryStorage> storage = nullptr);
+                       std::shared_ptr<entryStorage> storage = nullptr,
+                       const parallel::particleDistribution* distribution = nullptr);
 
 } // namespace mps::pressure

@@ -8,6 +8,7 @@
 #include <BelosTpetraAdapter.hpp>
 #include <Ifpack2_Factory.hpp>
 #include <MueLu_CreateTpetraPreconditioner.hpp>
+#include <Teuchos_DefaultMpiComm.hpp>
 #include <Teuchos_ParameterList.hpp>
 #include <Tpetra_Core.hpp>
 #include <Tpetra_CrsMatrix.hpp>
@@ -145,7 +146,10 @@ struct pressureSolver::impl
     scalar tolerance = 1e-8;
     int maxIter = 1000;
     Teuchos::RCP<Teuchos::ParameterList> preconditionerParameters = Teuchos::rcp(new Teuchos::ParameterList);
-    Teuchos::RCP<const Teuchos::Comm<int>> comm = Tpetra::getDefaultComm();
+    //- All ranks, for a system distributed over them; this rank alone for a serial one (a case run
+    //  without -parallel solves its own system, whatever mpirun started)
+    Teuchos::RCP<const Teuchos::Comm<int>> world = Tpetra::getDefaultComm();
+    Teuchos::RCP<const Teuchos::Comm<int>> self = Teuchos::rcp(new Teuchos::MpiComm<int>(MPI_COMM_SELF));
     Belos::SolverFactory<scalar, multiVectorType, operatorType> factory;
     std::shared_ptr<entryPool> entries = std::make_shared<entryPool>();
 
@@ -191,6 +195,15 @@ Teuchos::RCP<operatorType> pressureSolver::impl::buildPreconditioner(const Teuch
     {
         Teuchos::ParameterList muelu(*preconditionerParameters);
         if (!muelu.isParameter("verbosity")) muelu.set("verbosity", std::string("none"));
+        if (A->getComm()->getSize() > 1 && !muelu.isParameter("coarse: type"))
+        {
+            // The default coarse solve (KLU2 through Amesos2) left CG unconverged on 2 ranks (the
+            // distributed test system: no convergence in 2000 iterations); symmetric Gauss-Seidel
+            // sweeps on the coarse level keep the V-cycle symmetric, as CG needs.
+            muelu.set("coarse: type", std::string("RELAXATION"));
+            muelu.sublist("coarse: params").set("relaxation: type", std::string("Symmetric Gauss-Seidel"));
+            muelu.sublist("coarse: params").set("relaxation: sweeps", 4);
+        }
         return MueLu::CreateTpetraPreconditioner(Teuchos::rcp_static_cast<operatorType>(A), muelu);
     }
     auto prec = Ifpack2::Factory::create<rowMatrixType>(preconditionerType, A);
@@ -327,16 +340,36 @@ solveResult pressureSolver::solve(const poissonSystem& system, std::vector<scala
 {
     solveResult result;
     const auto setupStart = std::chrono::steady_clock::now();
-    const std::size_t m = system.size();
-    if (m == 0)
+    impl& d = *impl_;
+    // A system over several ranks numbers its rows globally; every rank then takes part in every
+    // call below, with or without rows of its own.
+    const bool distributed = system.distributed;
+    static_assert(sizeof(globalOrdinal) == sizeof(std::int64_t));
+    const auto& comm = distributed ? d.world : d.self;
+    const std::size_t m = system.ownedRows;
+    auto everywhere = [&](bool mine)
+    {
+        int local = mine ? 1 : 0, all = local;
+        if (distributed) Teuchos::reduceAll(*comm, Teuchos::REDUCE_MIN, local, Teuchos::outArg(all));
+        return all != 0;
+    };
+    if (everywhere(m == 0))
     {
         return result;
     }
-    impl& d = *impl_;
-    const bool sameRows = !d.map.is_null() && d.rowIds == system.rowIds;
+    const bool sameRows = everywhere(!d.map.is_null() && d.rowIds == system.rowIds && d.map->getComm() == comm);
     if (!sameRows)
     {
-        d.map = Teuchos::rcp(new mapType(static_cast<Tpetra::global_size_t>(m), 0, d.comm));
+        if (distributed)
+        {
+            const Teuchos::ArrayView<const globalOrdinal> owned(
+                reinterpret_cast<const globalOrdinal*>(system.globalRow.data()), static_cast<Teuchos::Ordinal>(m));
+            d.map = Teuchos::rcp(new mapType(Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid(), owned, 0, comm));
+        }
+        else
+        {
+            d.map = Teuchos::rcp(new mapType(static_cast<Tpetra::global_size_t>(m), 0, comm));
+        }
         d.rowIds = system.rowIds;
         d.M = Teuchos::null;
         d.rebuildNext = true;
@@ -365,7 +398,16 @@ solveResult pressureSolver::solve(const poissonSystem& system, std::vector<scala
         std::copy(system.columns.data(), system.columns.data() + nnz, entries.columns());
         std::copy(system.values.data(), system.values.data() + nnz, entries.values());
     }
-    auto A = Teuchos::rcp(new matrixType(map, map, rowPointers, entries.columnView, entries.valueView));
+    // The columns: this rank's rows, then its halo copies' (numbered by their owners)
+    Teuchos::RCP<const mapType> columnMap = map;
+    if (distributed)
+    {
+        const Teuchos::ArrayView<const globalOrdinal> all(
+            reinterpret_cast<const globalOrdinal*>(system.globalRow.data()),
+            static_cast<Teuchos::Ordinal>(system.size()));
+        columnMap = Teuchos::rcp(new mapType(Teuchos::OrdinalTraits<Tpetra::global_size_t>::invalid(), all, 0, comm));
+    }
+    auto A = Teuchos::rcp(new matrixType(map, columnMap, rowPointers, entries.columnView, entries.valueView));
     A->fillComplete(map, map);
 
     multiVectorType b(map, 1);

@@ -1,0 +1,155 @@
+#include "parallel/particleDistribution.H"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace mps::parallel
+{
+
+particleDistribution::particleDistribution(communicator comm)
+    : comm_(comm), sendTo_(comm.size()), receiveFirst_(comm.size(), 0), receiveCount_(comm.size(), 0)
+{
+}
+
+void particleDistribution::ownAll(const particles& p)
+{
+    owned_ = p.size();
+    haloSize_ = 0;
+    for (auto& s : sendTo_) s.clear();
+    std::fill(receiveCount_.begin(), receiveCount_.end(), 0);
+}
+
+void particleDistribution::dropHalo(particles& p)
+{
+    if (p.size() != owned_ + haloSize_) throw std::logic_error("particleDistribution: particles added or lost");
+    p.resize(owned_);
+    ownAll(p);
+}
+
+namespace
+{
+
+//- The particles `which` of p, with their count in front
+byteBuffer packParticles(const particles& p, const std::vector<std::int32_t>& which)
+{
+    byteBuffer out;
+    if (which.empty()) return out;
+    out.reserve(sizeof(std::uint64_t) + p.packedBytes(which.size()));
+    pack(out, static_cast<std::uint64_t>(which.size()));
+    p.pack(which, out);
+    return out;
+}
+
+//- Append what packParticles wrote; returns the number appended
+std::size_t appendParticles(particles& p, const byteBuffer& in)
+{
+    if (in.empty()) return 0;
+    unpacker reader(in);
+    const auto count = static_cast<std::size_t>(reader.read<std::uint64_t>());
+    const std::size_t first = p.size();
+    p.resize(first + count);
+    p.unpack(reader, first, count);
+    return count;
+}
+
+} // namespace
+
+std::size_t particleDistribution::migrate(particles& p)
+{
+    if (haloSize_ != 0) throw std::logic_error("particleDistribution::migrate: drop the halo first");
+    if (!comm_.parallel()) return 0;
+    const int me = comm_.rank();
+    std::vector<std::vector<std::int32_t>> leaving(comm_.size());
+    std::vector<std::int32_t> staying;
+    staying.reserve(owned_);
+    std::string lost;
+    for (std::size_t i = 0; i < owned_; ++i)
+    {
+        const int r = decomposition_.owner(p.position[i]);
+        if (r < 0)
+        {
+            if (lost.empty())
+            {
+                std::ostringstream s;
+                s << "particle " << p.id[i] << " (" << name(p.type[i]) << ") at (" << p.position[i].transpose()
+                  << ") is in no sub-domain";
+                lost = s.str();
+            }
+            continue;
+        }
+        if (r == me)
+            staying.push_back(static_cast<std::int32_t>(i));
+        else
+            leaving[r].push_back(static_cast<std::int32_t>(i));
+    }
+    if (const std::string error = comm_.firstError(lost); !error.empty()) throw std::runtime_error(error);
+    std::vector<byteBuffer> out(comm_.size());
+    std::size_t sent = 0;
+    for (int r = 0; r < comm_.size(); ++r)
+    {
+        out[r] = packParticles(p, leaving[r]);
+        sent += leaving[r].size();
+    }
+    const std::vector<byteBuffer> in = comm_.exchange(out);
+    if (sent) p.permute(staying);
+    for (int r = 0; r < comm_.size(); ++r) appendParticles(p, in[r]);
+    ownAll(p);
+    return sent;
+}
+
+void particleDistribution::buildHalo(particles& p, scalar width)
+{
+    if (haloSize_ != 0) throw std::logic_error("particleDistribution::buildHalo: drop the halo first");
+    if (!comm_.parallel()) return;
+    const int me = comm_.rank();
+    for (auto& s : sendTo_) s.clear();
+    std::vector<int> near;
+    for (std::size_t i = 0; i < owned_; ++i)
+    {
+        decomposition_.ranksNear(p.position[i], width, me, near);
+        for (const int r : near) sendTo_[r].push_back(static_cast<std::int32_t>(i));
+    }
+    std::vector<byteBuffer> out(comm_.size());
+    for (int r = 0; r < comm_.size(); ++r) out[r] = packParticles(p, sendTo_[r]);
+    const std::vector<byteBuffer> in = comm_.exchange(out);
+    for (int r = 0; r < comm_.size(); ++r)
+    {
+        receiveFirst_[r] = p.size();
+        receiveCount_[r] = appendParticles(p, in[r]);
+        haloSize_ += receiveCount_[r];
+    }
+}
+
+void particleDistribution::updateHalo(particles& p) const
+{
+    if (!comm_.parallel()) return;
+    if (p.size() != owned_ + haloSize_) throw std::logic_error("particleDistribution: particles added or lost");
+    std::vector<byteBuffer> out(comm_.size());
+    std::vector<std::int64_t> inSize(comm_.size(), 0);
+    for (int r = 0; r < comm_.size(); ++r)
+    {
+        if (!sendTo_[r].empty())
+        {
+            out[r].reserve(p.packedBytes(sendTo_[r].size()));
+            p.pack(sendTo_[r], out[r]);
+        }
+        if (receiveCount_[r]) inSize[r] = static_cast<std::int64_t>(p.packedBytes(receiveCount_[r]));
+    }
+    const std::vector<byteBuffer> in = comm_.exchange(out, inSize);
+    for (int r = 0; r < comm_.size(); ++r)
+    {
+        if (receiveCount_[r] == 0) continue;
+        unpacker reader(in[r]);
+        p.unpack(reader, receiveFirst_[r], receiveCount_[r]);
+    }
+}
+
+std::vector<int> particleDistribution::haloNeighbours() const
+{
+    std::vector<int> ranks;
+    for (int r = 0; r < comm_.size(); ++r)
+        if (!sendTo_[r].empty() || receiveCount_[r] > 0) ranks.push_back(r);
+    return ranks;
+}
+
+} // namespace mps::parallel
