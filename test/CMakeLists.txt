@@ -216,7 +216,7 @@ stability_test(thinSheet thinSheet stable)
 
 # The tests of the distribution over MPI ranks (label `unit`), on 1 to 4 ranks (4 oversubscribes a
 # 2-core machine). mpirun refuses root unless told (CI runs as root).
-add_executable(mpiTests unit/mpi/main.C unit/mpi/distributionTest.C unit/mpi/poissonSystemTest.C)
+add_executable(mpiTests unit/mpi/main.C unit/mpi/distributionTest.C unit/mpi/poissonSystemTest.C unit/mpi/particleFileTest.C)
 target_link_libraries(mpiTests PRIVATE mpsDecomposition mpsPressure GTest::gtest)
 set_target_properties(mpiTests PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 foreach(ranks 1 2 3 4)

@@ -84,7 +84,7 @@ try
     for (const auto& dir : listTimeDirectories(caseDir))
     {
         particleFileInfo info;
-        const particles p = readParticleFile(caseDir / dir.name / "particles.vtp", info);
+        const particles p = readParticleFile(caseDir / dir.name / dir.particleFile, info);
         if (samples.empty())
         {
             l0 = info.particleSpacing;

@@ -182,7 +182,7 @@ std::vector<sample> readTimes(const std::filesystem::path& caseDir, double& l0)
     for (const auto& dir : listTimeDirectories(caseDir))
     {
         particleFileInfo info;
-        out.push_back({dir.value, readParticleFile(caseDir / dir.name / "particles.vtp", info)});
+        out.push_back({dir.value, readParticleFile(caseDir / dir.name / dir.particleFile, info)});
         l0 = info.particleSpacing;
     }
     if (out.size() < 3) throw std::runtime_error(caseDir.string() + ": fewer than three written times");

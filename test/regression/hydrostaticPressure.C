@@ -43,7 +43,7 @@ try
 
     // Rows of the initial lattice, by particle id.
     particleFileInfo info;
-    const particles initial = readParticleFile(caseDir / times.front().name / "particles.vtp", info);
+    const particles initial = readParticleFile(caseDir / times.front().name / times.front().particleFile, info);
     const double l0 = info.particleSpacing;
     double yMin = 1e300, yTop = -1e300, xMin = 1e300, xMax = -1e300;
     for (std::size_t i = 0; i < initial.size(); ++i)
@@ -73,7 +73,7 @@ try
     for (std::size_t k = 1; k < times.size(); ++k)
     {
         if (times[k].value < tEnd - window - 1e-12) continue;
-        const particles p = readParticleFile(caseDir / times[k].name / "particles.vtp", info);
+        const particles p = readParticleFile(caseDir / times[k].name / times[k].particleFile, info);
         // The top particle row now.
         const int columns = static_cast<int>(std::floor(0.5 * (xMax - xMin) / l0));
         std::vector<double> top(columns, -1e300);

@@ -40,7 +40,7 @@ try
     {
         if (dir.value < times.back().value - window - 1e-12 || dir.value == 0.0) continue;
         particleFileInfo info;
-        const particles p = readParticleFile(caseDir / dir.name / "particles.vtp", info);
+        const particles p = readParticleFile(caseDir / dir.name / dir.particleFile, info);
         const auto* layer = p.fields.find<std::uint8_t>("surfaceLayer");
         const auto* sprayFlags = p.fields.find<std::uint8_t>("spray");
         if (!layer)

@@ -38,7 +38,7 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
                 + ": no particles for startTime " + timeName(control_.startTime, control_.timePrecision)
                 + " (run mpsParticleGen to make 0/, or set startFrom latestTime)");
     }
-    particles_ = readParticleFile(caseDir_ / start->name / "particles.vtp", info_);
+    particles_ = readParticleFile(caseDir_ / start->name / start->particleFile, info_);
     const timeState state = readTimeState(caseDir_, *start);
     time_ = state.value;
     index_ = startIndex_ = state.index;

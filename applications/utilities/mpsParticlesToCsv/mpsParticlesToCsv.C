@@ -81,7 +81,7 @@ int main(int argc, char* argv[])
         if (arg == "-help")
         {
             std::cout << "Usage: mpsParticlesToCsv [-case DIR] -time NAME [-output FILE]\n"
-                         "  writes DIR/NAME/particles.vtp as CSV (default: DIR/NAME/particles.csv)\n";
+                         "  writes DIR/NAME/particles.vtp (or .pvtp) as CSV (default: DIR/NAME/particles.csv)\n";
             return 0;
         }
         if (arg == "-case" && a + 1 < argc)
@@ -104,7 +104,10 @@ int main(int argc, char* argv[])
     try
     {
         particleFileInfo info;
-        const particles p = readParticleFile(caseDir / time / "particles.vtp", info);
+        // A time written by several ranks has the pieces' summary instead
+        const bool pieces = !std::filesystem::exists(caseDir / time / "particles.vtp")
+                            && std::filesystem::exists(caseDir / time / "particles.pvtp");
+        const particles p = readParticleFile(caseDir / time / (pieces ? "particles.pvtp" : "particles.vtp"), info);
         const std::filesystem::path file =
             output.empty() ? caseDir / time / "particles.csv" : std::filesystem::path(output);
         std::ofstream out(file);

@@ -105,7 +105,7 @@ std::size_t particles::packedBytes(std::size_t count) const
 
 std::size_t particles::count(particleType t) const
 {
-    return static_cast<std::size_t>(std::count(type.begin(), type.end(), t));
+    return static_cast<std::size_t>(std::count(type.begin(), type.begin() + std::ptrdiff_t(owned()), t));
 }
 
 } // namespace mps

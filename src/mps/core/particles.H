@@ -50,7 +50,14 @@ struct particles
     //- Names of the regions the generator made (fluid blocks, walls)
     std::vector<std::string> regionNames;
 
+    //- In a run over several MPI ranks, the last `halo` particles are copies of other ranks'
+    //  particles near this rank's sub-domain (parallel/particleDistribution); 0 in a serial run
+    std::size_t halo = 0;
+
+    //- The particles held, halo copies included
     std::size_t size() const { return position.size(); }
+    //- The particles of this rank: [0, owned())
+    std::size_t owned() const { return size() - halo; }
 
     void resize(std::size_t n);
 
@@ -68,7 +75,7 @@ struct particles
     //  out are dropped
     void permute(const std::vector<std::int32_t>& order);
 
-    //- Number of particles of one kind
+    //- Number of particles of one kind among this rank's (halo copies not counted)
     std::size_t count(particleType t) const;
 
     //- Every field of the particles `which` (core and registered), appended to out, for another

@@ -11,6 +11,7 @@
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
+#include <vtkMPIController.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -20,6 +21,8 @@
 #include <vtkTypeInt32Array.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkUnsignedCharArray.h>
+#include <vtkXMLPPolyDataReader.h>
+#include <vtkXMLPPolyDataWriter.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
@@ -172,10 +175,14 @@ const std::vector<std::string>& restartFields()
     return names;
 }
 
-void writeParticleFile(const std::filesystem::path& file, const particles& p, const particleFileInfo& info,
-                       const std::vector<std::string>* optional)
+namespace
 {
-    const vtkIdType n = static_cast<vtkIdType>(p.size());
+
+//- The first `count` particles of p as VTK PolyData, with the chosen optional fields
+vtkSmartPointer<vtkPolyData> toPolyData(const particles& p, std::size_t count, const particleFileInfo& info,
+                                        const std::vector<std::string>* optional)
+{
+    const vtkIdType n = static_cast<vtkIdType>(count);
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
     points->SetNumberOfPoints(n);
@@ -199,7 +206,7 @@ void writeParticleFile(const std::filesystem::path& file, const particles& p, co
         vertices->InsertNextCell(1, &i);
     }
 
-    vtkNew<vtkPolyData> poly;
+    auto poly = vtkSmartPointer<vtkPolyData>::New();
     poly->SetPoints(points);
     poly->SetVerts(vertices);
     vtkPointData* pd = poly->GetPointData();
@@ -227,16 +234,65 @@ void writeParticleFile(const std::filesystem::path& file, const particles& p, co
     for (const auto& name : p.regionNames) names->InsertNextValue(name);
     fd->AddArray(names);
 
+    return poly;
+}
+
+//- Appended binary, zlib, 64-bit headers: the settings of every particle file
+//- VTK's communication over the ranks of the run, which its parallel writer needs to list every
+//  rank's piece in the summary. MPI was started by the program (parallelSession); the controller
+//  is kept to the end and never deleted, since deleting it after MPI_Finalize would call MPI.
+vtkMultiProcessController* runController()
+{
+    static vtkMPIController* controller = []
+    {
+        vtkMPIController* c = vtkMPIController::New();
+        c->Initialize(nullptr, nullptr, 1);
+        return c;
+    }();
+    return controller;
+}
+
+template <class Writer> void configure(Writer& writer)
+{
+    writer.SetDataModeToAppended();
+    writer.EncodeAppendedDataOff();
+    writer.SetCompressorTypeToZLib();
+    writer.SetHeaderTypeToUInt64();
+}
+
+} // namespace
+
+void writeParticleFile(const std::filesystem::path& file, const particles& p, const particleFileInfo& info,
+                       const std::vector<std::string>* optional)
+{
+    const auto poly = toPolyData(p, p.size(), info, optional);
     vtkNew<vtkXMLPolyDataWriter> writer;
     writer->SetFileName(file.c_str());
     writer->SetInputData(poly);
-    writer->SetDataModeToAppended();
-    writer->EncodeAppendedDataOff();
-    writer->SetCompressorTypeToZLib();
-    writer->SetHeaderTypeToUInt64();
+    configure(*writer);
     if (writer->Write() != 1)
     {
         throw std::runtime_error("cannot write particle file " + file.string());
+    }
+}
+
+void writeParticlePiece(const std::filesystem::path& summary, const particles& p, std::size_t count,
+                        const particleFileInfo& info, int piece, int pieces, const std::vector<std::string>* optional)
+{
+    const auto poly = toPolyData(p, count, info, optional);
+    vtkNew<vtkXMLPPolyDataWriter> writer;
+    writer->SetFileName(summary.c_str());
+    writer->SetInputData(poly);
+    writer->SetNumberOfPieces(pieces);
+    writer->SetStartPiece(piece);
+    writer->SetEndPiece(piece);
+    writer->SetWriteSummaryFile(1);
+    writer->SetController(runController());
+    configure(*writer);
+    if (writer->Write() != 1)
+    {
+        throw std::runtime_error("cannot write piece " + std::to_string(piece) + " of particle file "
+                                 + summary.string());
     }
 }
 
@@ -246,10 +302,15 @@ particles readParticleFile(const std::filesystem::path& file, particleFileInfo& 
     {
         throw inputError(file.string() + ": particle file not found (run mpsParticleGen first?)");
     }
-    vtkNew<vtkXMLPolyDataReader> reader;
+    // A file written by several ranks (.pvtp) is read whole: its pieces, one after the other
+    vtkSmartPointer<vtkXMLReader> reader;
+    if (file.extension() == ".pvtp")
+        reader = vtkSmartPointer<vtkXMLPPolyDataReader>::New();
+    else
+        reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
     reader->SetFileName(file.c_str());
     reader->Update();
-    vtkPolyData* poly = reader->GetOutput();
+    vtkPolyData* poly = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
     if (reader->GetErrorCode() != 0 || !poly || !poly->GetPoints())
     {
         throw inputError(file.string() + ": not a readable VTK XML PolyData particle file");

@@ -43,7 +43,15 @@ const std::vector<std::string>& restartFields();
 void writeParticleFile(const std::filesystem::path& file, const particles& p, const particleFileInfo& info,
                        const std::vector<std::string>* optional = nullptr);
 
-//- Read a particle file; throws inputError naming the file and the missing array on a bad file
+//- Write the first `count` particles of p as piece `piece` of `pieces` of a file written by several
+//  ranks (collective: every rank writes its piece, piece = its rank): particles_<piece>.vtp beside
+//  the summary particles.pvtp, which rank 0 writes (ParaView's parallel PolyData)
+void writeParticlePiece(const std::filesystem::path& summary, const particles& p, std::size_t count,
+                        const particleFileInfo& info, int piece, int pieces,
+                        const std::vector<std::string>* optional = nullptr);
+
+//- Read a particle file (.vtp, or the pieces of a .pvtp as one); throws inputError naming the file and the missing
+//array on a bad file
 particles readParticleFile(const std::filesystem::path& file, particleFileInfo& info);
 
 } // namespace mps

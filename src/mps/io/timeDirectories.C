@@ -42,23 +42,26 @@ std::vector<timeDirectory> listTimeDirectories(const fs::path& caseDir)
         const std::string name = entry.path().filename().string();
         double value = 0.0;
         const auto [end, ec] = std::from_chars(name.data(), name.data() + name.size(), value);
-        if (ec == std::errc() && end == name.data() + name.size() && fs::exists(entry.path() / "particles.vtp"))
+        if (ec != std::errc() || end != name.data() + name.size()) continue;
+        for (const char* file : {"particles.vtp", "particles.pvtp"})
         {
-            result.push_back({value, name});
+            if (fs::exists(entry.path() / file))
+            {
+                result.push_back({value, name, file});
+                break;
+            }
         }
     }
     std::sort(result.begin(), result.end(), [](const auto& a, const auto& b) { return a.value < b.value; });
     return result;
 }
 
-void writeTimeDirectory(const fs::path& caseDir, const std::string& name, const particles& p,
-                        const particleFileInfo& info, const timeState& state,
-                        const std::vector<std::string>* optionalFields)
+namespace
 {
-    const fs::path tmp = caseDir / ("." + name + ".writing");
-    fs::remove_all(tmp);
-    fs::create_directories(tmp / "uniform");
-    writeParticleFile(tmp / "particles.vtp", p, info, optionalFields);
+
+//- uniform/: what a restart needs besides the particles
+void writeUniform(const fs::path& tmp, const std::string& name, const timeState& state)
+{
     {
         std::ofstream out(tmp / "uniform" / "time");
         out << std::setprecision(17) << "# written by mpsOvertoppingFoam: the state a restart needs\n"
@@ -88,20 +91,65 @@ void writeTimeDirectory(const fs::path& caseDir, const std::string& name, const 
         out << "# written by mpsOvertoppingFoam: the state of the wave maker, for a restart\n" << state.waveMaker;
         if (!out) throw std::runtime_error("cannot write " + (tmp / "uniform" / "waveMaker").string());
     }
-    const fs::path target = caseDir / name;
-    if (fs::exists(target))
+}
+
+} // namespace
+
+void writeTimeDirectory(const fs::path& caseDir, const std::string& name, const particles& p,
+                        const particleFileInfo& info, const timeState& state,
+                        const std::vector<std::string>* optionalFields, const parallel::communicator& comm,
+                        std::size_t owned)
+{
+    const fs::path tmp = caseDir / ("." + name + ".writing");
+    // Over several ranks an error on one (a full disk) must stop all of them: each stage ends by
+    // telling the others (communicator::firstError), and all throw the same message.
+    auto stage = [&](bool mine, auto&& write)
     {
-        // Move the old one aside first: rename() cannot replace a non-empty directory.
-        const fs::path old = caseDir / ("." + name + ".old");
-        fs::remove_all(old);
-        fs::rename(target, old);
-        fs::rename(tmp, target);
-        fs::remove_all(old);
-    }
-    else
-    {
-        fs::rename(tmp, target);
-    }
+        std::string error;
+        if (mine)
+        {
+            try
+            {
+                write();
+            }
+            catch (const std::exception& e)
+            {
+                error = e.what();
+            }
+        }
+        if (const std::string first = comm.firstError(error); !first.empty()) throw std::runtime_error(first);
+    };
+    stage(comm.master(),
+          [&]
+          {
+              fs::remove_all(tmp);
+              fs::create_directories(tmp / "uniform");
+          });
+    if (comm.parallel())
+        stage(true,
+              [&] {
+                  writeParticlePiece(tmp / "particles.pvtp", p, owned, info, comm.rank(), comm.size(), optionalFields);
+              });
+    stage(comm.master(),
+          [&]
+          {
+              if (!comm.parallel()) writeParticleFile(tmp / "particles.vtp", p, info, optionalFields);
+              writeUniform(tmp, name, state);
+              const fs::path target = caseDir / name;
+              if (fs::exists(target))
+              {
+                  // Move the old one aside first: rename() cannot replace a non-empty directory.
+                  const fs::path old = caseDir / ("." + name + ".old");
+                  fs::remove_all(old);
+                  fs::rename(target, old);
+                  fs::rename(tmp, target);
+                  fs::remove_all(old);
+              }
+              else
+              {
+                  fs::rename(tmp, target);
+              }
+          });
 }
 
 timeState readTimeState(const fs::path& caseDir, const timeDirectory& dir)
@@ -134,7 +182,8 @@ void writeTimeSeries(const fs::path& caseDir)
         out << std::setprecision(12);
         for (const auto& t : listTimeDirectories(caseDir))
         {
-            out << "    <DataSet timestep=\"" << t.value << "\" part=\"0\" file=\"" << t.name << "/particles.vtp\"/>\n";
+            out << "    <DataSet timestep=\"" << t.value << "\" part=\"0\" file=\"" << t.name << "/" << t.particleFile
+                << "\"/>\n";
         }
         out << "  </Collection>\n</VTKFile>\n";
         if (!out)

@@ -2,7 +2,8 @@
 Description
     OpenFOAM-style time directories of a case:
 
-        <case>/<time>/particles.vtp
+        <case>/<time>/particles.vtp     (a run on several ranks: particles.pvtp and a
+                                        piece particles_<rank>.vtp a rank)
         <case>/<time>/uniform/time      (what a restart needs besides particles)
         <case>/<time>/uniform/functionObjects, uniform/waveMaker   (their state, when they have one)
         <case>/particles.pvd            (the time series, for ParaView)
@@ -14,6 +15,7 @@ Description
 #pragma once
 
 #include "io/particleFile.H"
+#include "parallel/communicator.H"
 
 #include <filesystem>
 #include <string>
@@ -30,6 +32,8 @@ struct timeDirectory
 {
     scalar value;
     std::string name;
+    //- particles.vtp, or particles.pvtp for a time written by several ranks
+    std::string particleFile = "particles.vtp";
 };
 
 //- Time directories of a case, sorted by time (names that are numbers only)
@@ -51,10 +55,12 @@ struct timeState
     std::string waveMaker;
 };
 
-//- Write <case>/<name>/ atomically
+//- Write <case>/<name>/ atomically. Over several ranks (comm parallel; collective) each writes the
+//  first `owned` of its particles as its piece, and rank 0 the rest.
 void writeTimeDirectory(const std::filesystem::path& caseDir, const std::string& name, const particles& p,
                         const particleFileInfo& info, const timeState& state,
-                        const std::vector<std::string>* optionalFields = nullptr);
+                        const std::vector<std::string>* optionalFields = nullptr,
+                        const parallel::communicator& comm = parallel::communicator::self(), std::size_t owned = 0);
 
 //- Read uniform/time of a time directory (absent: zeros, except value from the name)
 timeState readTimeState(const std::filesystem::path& caseDir, const timeDirectory& dir);

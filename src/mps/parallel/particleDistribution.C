@@ -1,5 +1,7 @@
 #include "parallel/particleDistribution.H"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -13,6 +15,7 @@ particleDistribution::particleDistribution(communicator comm)
 
 void particleDistribution::ownAll(const particles& p)
 {
+    if (p.halo != 0) throw std::logic_error("particleDistribution::ownAll: the particles have halo copies");
     owned_ = p.size();
     haloSize_ = 0;
     for (auto& s : sendTo_) s.clear();
@@ -21,8 +24,8 @@ void particleDistribution::ownAll(const particles& p)
 
 void particleDistribution::dropHalo(particles& p)
 {
-    if (p.size() != owned_ + haloSize_) throw std::logic_error("particleDistribution: particles added or lost");
-    p.resize(owned_);
+    p.resize(p.owned());
+    p.halo = 0;
     ownAll(p);
 }
 
@@ -56,7 +59,8 @@ std::size_t appendParticles(particles& p, const byteBuffer& in)
 
 std::size_t particleDistribution::migrate(particles& p)
 {
-    if (haloSize_ != 0) throw std::logic_error("particleDistribution::migrate: drop the halo first");
+    if (p.halo != 0) throw std::logic_error("particleDistribution::migrate: drop the halo first");
+    ownAll(p);
     if (!comm_.parallel()) return 0;
     const int me = comm_.rank();
     std::vector<std::vector<std::int32_t>> leaving(comm_.size());
@@ -99,15 +103,26 @@ std::size_t particleDistribution::migrate(particles& p)
 
 void particleDistribution::buildHalo(particles& p, scalar width)
 {
-    if (haloSize_ != 0) throw std::logic_error("particleDistribution::buildHalo: drop the halo first");
+    if (p.halo != 0) throw std::logic_error("particleDistribution::buildHalo: drop the halo first");
+    ownAll(p);
     if (!comm_.parallel()) return;
     const int me = comm_.rank();
-    for (auto& s : sendTo_) s.clear();
+    // How far each rank's particles are out of its box
+    scalar outside2 = 0.0;
+    for (std::size_t i = 0; i < owned_; ++i)
+        outside2 = std::max(outside2, decomposition_.boxOf(me).squaredDistance(p.position[i]));
+    const std::vector<scalar> outside = comm_.allGather(std::sqrt(outside2));
+    const scalar widest = width + *std::max_element(outside.begin(), outside.end());
     std::vector<int> near;
     for (std::size_t i = 0; i < owned_; ++i)
     {
-        decomposition_.ranksNear(p.position[i], width, me, near);
-        for (const int r : near) sendTo_[r].push_back(static_cast<std::int32_t>(i));
+        decomposition_.ranksNear(p.position[i], widest, me, near);
+        for (const int r : near)
+        {
+            const scalar reach = width + outside[r];
+            if (decomposition_.boxOf(r).squaredDistance(p.position[i]) < reach * reach)
+                sendTo_[r].push_back(static_cast<std::int32_t>(i));
+        }
     }
     std::vector<byteBuffer> out(comm_.size());
     for (int r = 0; r < comm_.size(); ++r) out[r] = packParticles(p, sendTo_[r]);
@@ -118,12 +133,14 @@ void particleDistribution::buildHalo(particles& p, scalar width)
         receiveCount_[r] = appendParticles(p, in[r]);
         haloSize_ += receiveCount_[r];
     }
+    p.halo = haloSize_;
 }
 
 void particleDistribution::updateHalo(particles& p) const
 {
     if (!comm_.parallel()) return;
-    if (p.size() != owned_ + haloSize_) throw std::logic_error("particleDistribution: particles added or lost");
+    if (p.size() != owned_ + haloSize_ || p.halo != haloSize_)
+        throw std::logic_error("particleDistribution::updateHalo: the particles are not in the layout of the halo");
     std::vector<byteBuffer> out(comm_.size());
     std::vector<std::int64_t> inSize(comm_.size(), 0);
     for (int r = 0; r < comm_.size(); ++r)

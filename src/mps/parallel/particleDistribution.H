@@ -13,8 +13,12 @@ Description
 
     When the neighbour lists are built again (a particle moved half the
     skin), the copies are dropped, owned particles that left the box
-    migrate() to their new owner, and buildHalo() copies again every owned
-    particle within the list radius and the skin of another rank's box.
+    migrate() to their new owner (at the start of a step), and buildHalo()
+    copies again every owned particle within the list radius and the skin of
+    another rank's box. A rank whose particles are out of its box by up to d
+    (the lists rebuilt within a step, without migration) gets the copies
+    within that width plus d, so that the copies still hold every particle
+    within the width of every owned one.
     Between rebuilds updateHalo() sends the owners' values to the copies
     (all fields, or one), over the lists buildHalo made; a copy's own value
     is never used where it differs from its owner's.
@@ -44,20 +48,23 @@ public:
     const domainDecomposition& decomposition() const { return decomposition_; }
     void setDecomposition(domainDecomposition d) { decomposition_ = std::move(d); }
 
-    //- The particles this rank owns: [0, owned()) of the particles it holds
+    //- The particles this rank owns, when the halo was built: [0, owned()) (p.owned() is the
+    //  particles' own count)
     std::size_t owned() const { return owned_; }
-    //- Copies held: [owned(), owned() + haloSize())
+    //- Copies held then: [owned(), owned() + haloSize())
     std::size_t haloSize() const { return haloSize_; }
     //- The particles p holds are all its own (a serial run, a start from a file)
     void ownAll(const particles& p);
 
-    //- Drop the halo copies
+    //- Drop the halo copies (p.halo of them)
     void dropHalo(particles& p);
     //- Send the owned particles outside this rank's box to the ranks that own them (collective;
     //  the halo must be dropped first); what arrives is appended. Returns the particles sent.
     //  A particle in no box (a non-finite position) is a std::runtime_error naming it.
     std::size_t migrate(particles& p);
-    //- Append copies of the other ranks' particles within width of this rank's box (collective)
+    //- Append copies of the other ranks' particles within width of every particle of this rank
+    //  (collective): those within width of its box, and more for a rank whose particles are out of
+    //  their box
     void buildHalo(particles& p, scalar width);
     //- The copies' fields, all of them, from their owners (collective)
     void updateHalo(particles& p) const;
@@ -84,6 +91,8 @@ private:
 template <class T> void particleDistribution::updateHalo(std::vector<T>& values) const
 {
     if (!comm_.parallel()) return;
+    if (values.size() != owned_ + haloSize_)
+        throw std::logic_error("particleDistribution::updateHalo: an array not in the layout of the halo");
     std::vector<byteBuffer> out(comm_.size());
     std::vector<std::int64_t> inSize(comm_.size(), 0);
     const std::size_t bytes = packedSize<T>();

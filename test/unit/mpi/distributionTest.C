@@ -235,6 +235,18 @@ TEST(particleDistribution, particlesMovingAcrossSubDomainEdges)
             const scalar c = std::cos(0.1), s = std::sin(0.1);
             p.position[i] = centre + vector(c * r[0] - s * r[1], s * r[0] + c * r[1]);
         }
+        // Out of their boxes now: the halo, built again without migrating, still holds every
+        // particle within the width of an owned one
+        dist.dropHalo(p);
+        dist.buildHalo(p, width);
+        {
+            const auto all = gatherOwned(comm, p, p.owned());
+            const std::set<std::int64_t> here(p.id.begin(), p.id.end());
+            std::int64_t missing = 0;
+            for (std::size_t i = 0; i < p.owned(); ++i)
+                for (const auto& [id, x] : all) missing += (x - p.position[i]).norm() < width && !here.count(id);
+            ASSERT_EQ(missing, 0) << "step " << step;
+        }
         dist.dropHalo(p);
         moved += comm.sum(std::int64_t(dist.migrate(p)));
         ASSERT_EQ(dist.totalOwned(), std::int64_t(nx) * ny) << "step " << step;
