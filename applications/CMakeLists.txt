@@ -9,7 +9,7 @@ add_executable(mpsOvertoppingFoam
   solvers/mpsOvertoppingFoam/runStatistics.C
   solvers/mpsOvertoppingFoam/writeFields.C
 )
-target_link_libraries(mpsOvertoppingFoam PRIVATE mpsPressure)
+target_link_libraries(mpsOvertoppingFoam PRIVATE mpsPressure mpsDecomposition)
 
 add_executable(mpsParticleGen utilities/mpsParticleGen/mpsParticleGen.C)
 target_link_libraries(mpsParticleGen PRIVATE mps::core)

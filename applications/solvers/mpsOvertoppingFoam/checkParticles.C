@@ -20,8 +20,10 @@ std::string format(const vector& v)
 
 std::size_t mpsSolver::checkParticles()
 {
+    // This rank's particles; over several ranks the first rank's diagnosis stops every rank.
     std::vector<std::int32_t> keep;
-    for (std::size_t i = 0; i < particles_.size(); ++i)
+    std::string diagnosis;
+    for (std::size_t i = 0; i < particles_.owned() && diagnosis.empty(); ++i)
     {
         const bool finite = particles_.position[i].allFinite() && particles_.velocity[i].allFinite()
                             && std::isfinite(particles_.pressure[i]);
@@ -32,7 +34,8 @@ std::size_t mpsSolver::checkParticles()
               << ") has a non-finite state at time " << time_ << " s: position " << format(particles_.position[i])
               << ", velocity " << format(particles_.velocity[i]) << ", pressure " << particles_.pressure[i]
               << " (try a smaller maxCo or deltaT)";
-            throw blowUp(s.str());
+            diagnosis = s.str();
+            break;
         }
         const vector& x = particles_.position[i];
         const bool outside = (x.array() < info_.domainMin.array()).any() || (x.array() > info_.domainMax.array()).any();
@@ -47,15 +50,20 @@ std::size_t mpsSolver::checkParticles()
               << time_ << " s: position " << format(x) << " outside the box " << format(info_.domainMin) << " - "
               << format(info_.domainMax) << " (speed " << particles_.velocity[i].norm()
               << " m/s; enlarge `domain` in system/particleDict or look for a blow-up)";
-            throw blowUp(s.str());
+            diagnosis = s.str();
+            break;
         }
         keep.push_back(std::int32_t(i));
     }
-    const std::size_t removed = particles_.size() - keep.size();
+    if (const std::string first = comm().firstError(diagnosis); !first.empty()) throw blowUp(first);
+    const std::size_t removedHere = particles_.owned() - keep.size();
+    const auto removed = static_cast<std::size_t>(comm().sum(static_cast<std::int64_t>(removedHere)));
     if (removed > 0)
     {
         statistics_.removedParticles += long(removed);
-        particles_.permute(keep);
+        // The copies go with them (the lists are built again after this)
+        if (parallel_) distribution_.dropHalo(particles_);
+        if (removedHere > 0) particles_.permute(keep);
         std::cout << "Removed " << removed << " fluid particle(s) that left the domain; "
                   << statistics_.removedParticles << " in this run\n";
     }

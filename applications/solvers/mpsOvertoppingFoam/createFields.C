@@ -9,7 +9,7 @@
 
 using namespace mps;
 
-mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
+mpsSolver::mpsSolver(const std::filesystem::path& caseDir, bool parallel) : caseDir_(caseDir)
 {
     std::cout << "Create time\n\n";
     control_ = timeControl::read(caseDir_);
@@ -51,6 +51,21 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
               << " particles: " << particles_.count(particleType::fluid) << " fluid, "
               << particles_.count(particleType::wall) << " wall, " << particles_.count(particleType::dummy)
               << " dummy)\n";
+    if (parallel)
+    {
+        // Every rank has read all the particles (of one file or of the pieces of a parallel run, on
+        // any number of ranks); each keeps a block of them by index, and the first step's lists
+        // partition them by space (Zoltan2) and send each to its sub-domain.
+        decomposition_ = parallel::decomposeParDict::read(caseDir_, comm().size());
+        parallel_ = comm().parallel();
+        const std::size_t n = particles_.size(), rank = comm().rank(), ranks = comm().size();
+        std::vector<std::int32_t> block;
+        for (std::size_t i = n * rank / ranks; i < n * (rank + 1) / ranks; ++i) block.push_back(std::int32_t(i));
+        if (parallel_) particles_.permute(block);
+        distribution_.ownAll(particles_);
+        std::cout << "Parallel run on " << ranks << " ranks (system/decomposeParDict: " << decomposition_.method
+                  << ", maxImbalance " << decomposition_.maxImbalance << ")\n";
+    }
 
     // Method.
     const dictionary schemes = dictionary::read(caseDir_, "system/mpsSchemes");
@@ -104,7 +119,7 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
 
     // Function objects, continuing their history on a restart.
     const functionObjectContext context{caseDir_,   start->name, disc_.l0, disc_.reGradient, disc_.numberDensity.n0,
-                                        props_.rho, props_.g};
+                                        props_.rho, props_.g,    comm()};
     functionObjects_ = functionObject::New(dictionary::read(caseDir_, "system/controlDict"), context);
     // Every run logs its incompressibility error, unless the case has its own entry of that name.
     if (std::none_of(functionObjects_.begin(), functionObjects_.end(),
@@ -121,6 +136,11 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
         {
             if (history.found(f->name())) f->restoreState(history.subDict(f->name()));
         }
+    }
+    if (parallel_)
+    {
+        checkDistributable();
+        projection_->setDistribution(&distribution_);
     }
     for (auto& f : functionObjects_) f->execute(particles_, time_, 0.0);
 
@@ -143,4 +163,37 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir) : caseDir_(caseDir)
                                                       : "start-of-step positions r^n (r = r^n + dt u after it)")
               << "\nPressure solver: " << projection_->solver().description() << ", tolerance "
               << projection_->solver().tolerance() << "\n\n";
+}
+
+void mpsSolver::checkDistributable() const
+{
+    // What the step over several ranks has been written and tested for (the models of the dam
+    // break and the hydrostatic tank); the rest needs its halo exchanges and reductions first.
+    auto refuse = [&](const std::string& file, const std::string& what)
+    {
+        throw inputError(file + ": " + what + " is not available in a run over several ranks (-parallel) yet; run "
+                         + "the case without -parallel and mpirun");
+    };
+    const dictionary schemes = dictionary::read(caseDir_, "system/mpsSchemes");
+    auto typeOf = [&](const std::string& key, const std::string& defaultType)
+    {
+        const dictionary d = schemes.subDictOrEmpty(key);
+        return d.getOrDefault<std::string>("type", defaultType);
+    };
+    if (const std::string t = typeOf("laplacian", "standard"); t != "standard")
+        refuse("system/mpsSchemes", "laplacian type " + t);
+    if (const std::string t = typeOf("gradient", "minimumPressure"); t != "minimumPressure" && t != "plain")
+        refuse("system/mpsSchemes", "gradient type " + t);
+    if (regularisation_)
+        if (const std::string t = typeOf("regularisation", "collision"); t != "collision")
+            refuse("system/mpsSchemes", "regularisation type " + t);
+    if (velocityFilter_) refuse("system/mpsSchemes", "the velocity filter (velocityFilter)");
+    if (freeSurface_->hasOwnLayer())
+        refuse("system/mpsSchemes", "the surface layer of freeSurface type " + typeOf("freeSurface", "numberDensity"));
+    if (spray_) refuse("system/mpsSchemes", "the spray criterion (freeSurface.spray)");
+    if (surfaceTension_) refuse("constant/transportProperties", "surface tension");
+    if (const std::string what = projection_->notDistributable(); !what.empty()) refuse("system/mpsSchemes", what);
+    if (waveMaker_ || absorption_) refuse("constant/waveProperties", "a wave maker or absorption");
+    for (const auto& f : functionObjects_)
+        if (!f->distributed()) refuse("system/controlDict", "the function object '" + f->name() + "'");
 }

@@ -9,13 +9,15 @@ Description
     particles.pvd for ParaView.
 
 Usage
-    mpsOvertoppingFoam [-case DIR] [-listModels] [-help]
+    mpsOvertoppingFoam [-case DIR] [-parallel] [-listModels] [-help]
+    mpirun -np N mpsOvertoppingFoam -parallel [-case DIR]
 \*---------------------------------------------------------------------------*/
 #include "mpsSolver.H"
 
 #include "core/memoryUsage.H"
 #include "io/dictionary.H"
 #include "io/runTimeSelectionTable.H"
+#include "parallel/communicator.H"
 
 #include <algorithm>
 #include <chrono>
@@ -33,6 +35,8 @@ void usage(std::ostream& os)
     os << "Usage: mpsOvertoppingFoam [OPTIONS]\n"
           "options:\n"
           "  -case <dir>   case directory (default: the current directory)\n"
+          "  -parallel     run over the MPI ranks of mpirun -np N, the particles split by space\n"
+          "                (system/decomposeParDict: numberOfSubdomains N, method rcb | multiJagged)\n"
           "  -listModels   print the models of every family that a case can choose by name, and exit\n"
           "  -help         print this usage and exit\n\n"
           "Reads system/{controlDict,mpsSchemes,mpsSolution}, constant/{transportProperties,g}\n"
@@ -102,7 +106,7 @@ int mpsSolver::run()
     const double cpuStart = double(std::clock()) / CLOCKS_PER_SEC;
     // A fresh start sorts; a restart keeps the order it was written in, which is the order an
     // uninterrupted run has at that step, so that the two go on identically.
-    updateNeighbours(index_ == 0);
+    updateNeighbours(index_ == 0, true);
     std::cout << "Starting time loop\n\n";
     bool stop = control_.reachedEnd(time_);
     while (!stop)
@@ -119,13 +123,21 @@ int mpsSolver::run()
             setDeltaT();
             scalar coSum = 0.0, coMax = 0.0;
             std::size_t nFluid = 0;
-            for (std::size_t i = 0; i < particles_.size(); ++i)
+            for (std::size_t i = 0; i < particles_.owned(); ++i)
             {
                 if (particles_.type[i] != particleType::fluid) continue;
                 const scalar co = particles_.velocity[i].norm() * deltaT_ / disc_.l0;
                 coSum += co;
                 coMax = std::max(coMax, co);
                 ++nFluid;
+            }
+            if (parallel_)
+            {
+                std::vector<double> sums{coSum, double(nFluid)};
+                comm().sum(sums);
+                coSum = sums[0];
+                nFluid = std::size_t(sums[1]);
+                coMax = comm().max(coMax);
             }
             time_ += deltaT_;
             ++index_;
@@ -135,7 +147,7 @@ int mpsSolver::run()
 
             try
             {
-                updateNeighbours(index_ % sortInterval_ == 0);
+                updateNeighbours(index_ % sortInterval_ == 0, true);
                 surfaceTensionForce();
                 predictor();
                 if (neighboursOutdated()) updateNeighbours(false);
@@ -163,9 +175,11 @@ int mpsSolver::run()
             }
             catch (const blowUp& e)
             {
+                // Over several ranks every rank has the same diagnosis (the checks are collective)
                 writeLastGoodState();
-                std::cerr << "\n--> FOAM FATAL ERROR: " << e.what() << "\n    last good state: time "
-                          << timeName(rollback_.saved().time, control_.timePrecision) << "\n";
+                if (comm().master())
+                    std::cerr << "\n--> FOAM FATAL ERROR: " << e.what() << "\n    last good state: time "
+                              << timeName(rollback_.saved().time, control_.timePrecision) << "\n";
                 std::cout << "\nStopped with a diagnosis at time " << time_ << " (see stderr)\n";
                 return 2;
             }
@@ -187,14 +201,21 @@ int mpsSolver::run()
     }
 
     std::cout << "End\n\n";
-    statistics_.report(std::cout, index_ - startIndex_, particles_.size(), particles_.count(particleType::fluid),
-                       elapsed(wallStart), projection_->solves(), timers_);
+    const auto total = static_cast<std::size_t>(comm().sum(static_cast<std::int64_t>(particles_.owned())));
+    const auto fluid =
+        static_cast<std::size_t>(comm().sum(static_cast<std::int64_t>(particles_.count(particleType::fluid))));
+    if (parallel_)
+        std::cout << "Ranks: " << comm().size() << "; partitioned " << statistics_.partitions
+                  << " times; phase times are the largest of the ranks'\n";
+    statistics_.report(std::cout, index_ - startIndex_, total, fluid, elapsed(wallStart), projection_->solves(),
+                       timers_.largestOver(comm()));
     return 0;
 }
 
 int main(int argc, char* argv[])
 {
     std::filesystem::path caseDir = ".";
+    bool parallel = false;
     for (int a = 1; a < argc; ++a)
     {
         const std::string arg = argv[a];
@@ -212,6 +233,10 @@ int main(int argc, char* argv[])
         {
             caseDir = argv[++a];
         }
+        else if (arg == "-parallel")
+        {
+            parallel = true;
+        }
         else
         {
             std::cerr << "mpsOvertoppingFoam: unknown option or missing value: '" << arg << "'\n\n";
@@ -227,21 +252,37 @@ int main(int argc, char* argv[])
 
     retainFreedMemory();
     pressure::parallelSession session(argc, argv);
+    const parallel::communicator world = parallel::communicator::world();
+    if (world.parallel() && !parallel)
+    {
+        if (world.master())
+            std::cerr << "mpsOvertoppingFoam: started on " << world.size()
+                      << " MPI ranks without -parallel: each rank would run the whole case over the same files; "
+                         "add -parallel (and system/decomposeParDict), or run it without mpirun\n";
+        return 1;
+    }
+    // The log is rank 0's (the figures in it are the run's, reduced over the ranks)
+    if (!world.master()) std::cout.setstate(std::ios::failbit);
     try
     {
         std::cout << "mpsOvertoppingFoam: MPS solver for free-surface flow and wave overtopping\n"
                   << "Case   : " << caseDir.string() << "\n\n";
-        mpsSolver solver(caseDir);
+        mpsSolver solver(caseDir, parallel);
         return solver.run();
     }
     catch (const inputError& e)
     {
-        std::cerr << "\n--> FOAM FATAL IO ERROR:\n" << e.what() << "\n";
+        // Every rank reads the same files and meets the same error: rank 0 says it.
+        if (world.master()) std::cerr << "\n--> FOAM FATAL IO ERROR:\n" << e.what() << "\n";
         return 1;
     }
     catch (const std::exception& e)
     {
-        std::cerr << "\n--> FOAM FATAL ERROR:\n" << e.what() << "\n";
+        // Possibly on this rank alone, whose partners would wait for it: it says so and stops all.
+        std::cerr << "\n--> FOAM FATAL ERROR" << (world.parallel() ? " on rank " + std::to_string(world.rank()) : "")
+                  << ":\n"
+                  << e.what() << "\n";
+        if (world.parallel()) world.abort(1);
         return 1;
     }
 }

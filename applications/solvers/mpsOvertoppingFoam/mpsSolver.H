@@ -18,7 +18,8 @@ Description
                              series, purgeWrite
         createFields.C       reads the case and the starting state
 
-    and the helpers they share: neighbours.C (the neighbour lists),
+    and the helpers they share: neighbours.C (the neighbour lists, and over
+    several MPI ranks the migration and the halo, parallel/particleDistribution),
     stepRollback.H (the state a refused step goes back to), runStatistics
     (the summary at the end).
 \*---------------------------------------------------------------------------*/
@@ -37,6 +38,8 @@ Description
 #include "neighbour/neighbourList.H"
 #include "operators/laplacian/laplacianModel/laplacianModel.H"
 #include "operators/operators.H"
+#include "parallel/domainDecomposition.H"
+#include "parallel/particleDistribution.H"
 #include "pressure/pressureSolver.H"
 #include "pressure/projection/projection.H"
 #include "regularisation/particleRegularisation/particleRegularisation.H"
@@ -54,7 +57,8 @@ Description
 class mpsSolver
 {
 public:
-    explicit mpsSolver(const std::filesystem::path& caseDir);
+    //- parallel: distributed over the MPI ranks of the run (-parallel; system/decomposeParDict)
+    explicit mpsSolver(const std::filesystem::path& caseDir, bool parallel = false);
 
     //- The time loop; returns the exit status
     int run();
@@ -75,8 +79,20 @@ private:
     mps::scalar maxFluidSpeed() const;
     //- A fixed deltaT (adjustTimeStep false) over a limit the run will meet is an input error
     void checkFixedDeltaT(const mps::timeControl& control) const;
-    //- Build the neighbour lists at the present positions (reorder: sort the particles by cell first)
-    void updateNeighbours(bool reorder);
+    //- Build the neighbour lists at the present positions (reorder: sort the particles by cell
+    //  first). Over several ranks (collective) the halo is built again first, after the particles
+    //  that left the sub-domain migrated (migrate: at the start of a step, when no stage holds
+    //  particle indices), and the particles are partitioned again when the load is off balance.
+    void updateNeighbours(bool reorder, bool migrate = false);
+    //- Over several ranks: the halo copies take their owners' values of every field (collective)
+    void updateHalo();
+    //- Over several ranks: partition the particles again (Zoltan2) when the largest rank holds
+    //  more than maxImbalance times the mean (or when there is no partition yet)
+    void balance();
+    //- The ranks of the run (one in a serial run)
+    const mps::parallel::communicator& comm() const { return distribution_.comm(); }
+    //- What of the case the run over several ranks does not have yet is an input error
+    void checkDistributable() const;
     //- Has a particle moved more than half the skin since the lists were built?
     bool neighboursOutdated() const;
     //- Distance the neighbour list must reach for every model in use [m], without the skin
@@ -137,6 +153,13 @@ private:
     //- Steps between re-sorts of the particles by cell: between them the PPE rows stay the same
     //  particles, so the pressure solver can keep its preconditioner
     int sortInterval_ = 20;
+
+    // Distribution over MPI ranks (one rank: the whole)
+    bool parallel_ = false;
+    mps::parallel::decomposeParDict decomposition_;
+    mps::parallel::particleDistribution distribution_;
+    //- No partition made yet
+    bool partitioned_ = false;
 
     // State
     mps::particles particles_;

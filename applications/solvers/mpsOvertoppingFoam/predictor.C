@@ -38,9 +38,9 @@ void mpsSolver::predictor()
         {
             velocityFilter_->velocityChange(particles_, list_, dt, filterChange);
             scalar change = 0.0;
-            for (std::size_t i = 0; i < particles_.size(); ++i)
+            for (std::size_t i = 0; i < particles_.owned(); ++i)
                 change += filterChange[i].dot(particles_.velocity[i] + 0.5 * filterChange[i]);
-            stepFilterEnergy_ = change * props_.rho * std::pow(disc_.l0, nDim);
+            stepFilterEnergy_ = comm().sum(change) * props_.rho * std::pow(disc_.l0, nDim);
         }
         const std::vector<vector>* tension = surfaceTension_ ? &surfaceTension_->acceleration(particles_) : nullptr;
         forEachParticle(particles_.size(),
@@ -55,6 +55,8 @@ void mpsSolver::predictor()
                             if (predict) particles_.position[i] += dt * particles_.velocity[i];
                         });
     }
+    // The regularisation and the pressure step read the copies' u* and r*
+    if (!absorption_) updateHalo();
     if (absorption_)
     {
         // A pass of its own, so that its cost shows; u* is corrected before r* moves with it.
@@ -69,12 +71,15 @@ void mpsSolver::predictor()
                                     particles_.position[i] += dt * particles_.velocity[i];
                             });
     }
+    if (absorption_) updateHalo();
     if (regularisation_)
     {
         phaseTimers::scope timer(timers_, phaseTimers::explicitTerms);
         const auto change = regularisation_->apply(particles_, nearList(), deltaT_, predicted);
         const scalar particleMass = props_.rho * std::pow(disc_.l0, nDim);
-        stepRegularisationEnergy_ = {change.kineticEnergyChange * particleMass,
-                                     -props_.g.dot(change.displacement) * particleMass};
+        std::vector<double> sums{change.kineticEnergyChange, -props_.g.dot(change.displacement)};
+        comm().sum(sums);
+        stepRegularisationEnergy_ = {sums[0] * particleMass, sums[1] * particleMass};
+        updateHalo();
     }
 }

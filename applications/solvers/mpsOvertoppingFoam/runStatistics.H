@@ -24,6 +24,8 @@ public:
     //- Steps repeated with a shorter deltaT because they broke the acceleration limit
     long rejectedSteps = 0;
     long neighbourRebuilds = 0;
+    //- Partitions of the particles over the ranks (Zoltan2), the first included
+    long partitions = 0;
     //- Fluid particles removed on leaving the domain
     long removedParticles = 0;
     //- Energy put into the fluid (negative: taken out) [J, per metre of width in 2D]

@@ -33,11 +33,11 @@ std::vector<mpsSolver::deltaTLimit> mpsSolver::stabilityLimits(const timeControl
 scalar mpsSolver::maxFluidSpeed() const
 {
     scalar uMax = 0.0;
-    for (std::size_t i = 0; i < particles_.size(); ++i)
+    for (std::size_t i = 0; i < particles_.owned(); ++i)
     {
         if (particles_.type[i] == particleType::fluid) uMax = std::max(uMax, particles_.velocity[i].norm());
     }
-    return uMax;
+    return comm().max(uMax);
 }
 
 void mpsSolver::setDeltaT()
@@ -91,13 +91,15 @@ void mpsSolver::checkFixedDeltaT(const timeControl& control) const
     {
         const vector down = props_.g / g;
         scalar lowest = std::numeric_limits<scalar>::infinity(), highest = -lowest;
-        for (std::size_t i = 0; i < particles_.size(); ++i)
+        for (std::size_t i = 0; i < particles_.owned(); ++i)
         {
             if (particles_.type[i] != particleType::fluid) continue;
             const scalar depth = particles_.position[i].dot(down);
             lowest = std::min(lowest, depth);
             highest = std::max(highest, depth);
         }
+        lowest = comm().min(lowest);
+        highest = comm().max(highest);
         if (highest >= lowest) fluidHeight = highest - lowest;
     }
     const scalar fallSpeed = std::sqrt(2.0 * g * fluidHeight);
@@ -125,7 +127,7 @@ void mpsSolver::measureAcceleration()
 {
     // The acceleration of this step, everything included, for the next step's limit.
     const std::size_t fastest =
-        indexOfLargest(particles_.size(),
+        indexOfLargest(particles_.owned(),
                        [&](std::size_t i)
                        {
                            if (particles_.type[i] != particleType::fluid)
@@ -133,8 +135,26 @@ void mpsSolver::measureAcceleration()
                            return (particles_.velocity[i] - stepStartVelocity_[i]).squaredNorm();
                        });
     scalar maxAcceleration2 = 0.0;
-    if (fastest < particles_.size())
+    std::int64_t id = -1;
+    if (fastest < particles_.owned())
+    {
         maxAcceleration2 = (particles_.velocity[fastest] - stepStartVelocity_[fastest]).squaredNorm();
-    if (maxAcceleration2 > 0.0) fastestAccelerated_ = particles_.id[fastest];
+        id = particles_.id[fastest];
+    }
+    if (comm().parallel())
+    {
+        // The largest of all ranks, and its particle (the lowest rank's on a tie)
+        struct candidate
+        {
+            scalar a2;
+            std::int64_t id;
+        };
+        const std::vector<candidate> all = comm().allGather(candidate{maxAcceleration2, id});
+        const auto best = std::max_element(all.begin(), all.end(),
+                                           [](const candidate& a, const candidate& b) { return a.a2 < b.a2; });
+        maxAcceleration2 = best->a2;
+        id = best->id;
+    }
+    if (maxAcceleration2 > 0.0) fastestAccelerated_ = id;
     maxAcceleration_ = std::sqrt(maxAcceleration2) / deltaT_;
 }

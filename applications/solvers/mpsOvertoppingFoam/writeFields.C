@@ -33,18 +33,19 @@ void mpsSolver::writeFields()
     phaseTimers::scope timer(timers_, phaseTimers::output);
     const std::string name = timeName(time_, control_.timePrecision);
     info_.time = time_;
+    // Over several ranks each writes its own particles as a piece (collective)
     writeTimeDirectory(caseDir_, name, particles_, info_,
                        {time_, index_, unfittedDeltaT_, maxAcceleration_, functionObjectState(),
                         waveMaker_ ? waveMaker_->state() : std::string()},
-                       control_.writeFields ? &*control_.writeFields : nullptr);
+                       control_.writeFields ? &*control_.writeFields : nullptr, comm(), particles_.owned());
     if (writtenTimes_.empty() || writtenTimes_.back() != name) writtenTimes_.push_back(name);
     // purgeWrite keeps the newest N times written by this run, as OpenFOAM.
     while (control_.purgeWrite > 0 && writtenTimes_.size() > std::size_t(control_.purgeWrite))
     {
-        if (writtenTimes_.front() != "0") removeTimeDirectory(caseDir_, writtenTimes_.front());
+        if (writtenTimes_.front() != "0" && comm().master()) removeTimeDirectory(caseDir_, writtenTimes_.front());
         writtenTimes_.pop_front();
     }
-    writeTimeSeries(caseDir_);
+    if (comm().master()) writeTimeSeries(caseDir_);
     std::cout << "Writing time " << name << "\n";
 }
 

@@ -1,9 +1,20 @@
 #include "core/phaseTimers.H"
 
+#include <algorithm>
 #include <iomanip>
+#include <vector>
 
 namespace mps
 {
+
+phaseTimers phaseTimers::largestOver(const parallel::communicator& comm) const
+{
+    phaseTimers largest = *this;
+    std::vector<double> seconds(seconds_.begin(), seconds_.end());
+    comm.max(seconds);
+    std::copy(seconds.begin(), seconds.end(), largest.seconds_.begin());
+    return largest;
+}
 
 void phaseTimers::report(std::ostream& os, long steps, std::size_t particles) const
 {

@@ -9,6 +9,8 @@ Description
 \*---------------------------------------------------------------------------*/
 #pragma once
 
+#include "parallel/communicator.H"
+
 #include <array>
 #include <chrono>
 #include <ostream>
@@ -35,6 +37,10 @@ public:
         correction,
         surfaceClassification,
         output,
+        //- Over several ranks: partition, migration and the halo built again (with the lists)
+        migration,
+        //- Over several ranks: the owners' values sent to the halo copies
+        halo,
         nPhases
     };
 
@@ -50,7 +56,9 @@ public:
                                                                  "Krylov solve",
                                                                  "correction",
                                                                  "spray/surface layer",
-                                                                 "output"};
+                                                                 "output",
+                                                                 "migration/halo build",
+                                                                 "halo update"};
 
     void add(phase p, double seconds) { seconds_[p] += seconds; }
     double seconds(phase p) const { return seconds_[p]; }
@@ -73,6 +81,9 @@ public:
 
     //- Table of seconds and microseconds per particle-step of each phase
     void report(std::ostream& os, long steps, std::size_t particles) const;
+
+    //- Each phase's largest time over the ranks of comm (collective; itself in a serial run)
+    phaseTimers largestOver(const parallel::communicator& comm) const;
 
 private:
     std::array<double, nPhases> seconds_{};

@@ -357,7 +357,9 @@ solveResult pressureSolver::solve(const poissonSystem& system, std::vector<scala
     {
         return result;
     }
-    const bool sameRows = everywhere(!d.map.is_null() && d.rowIds == system.rowIds && d.map->getComm() == comm);
+    // The rows of this rank (a kept preconditioner acts on them; the halo copies' columns may change)
+    const std::vector<std::int64_t> rowIds(system.rowIds.begin(), system.rowIds.begin() + std::ptrdiff_t(m));
+    const bool sameRows = everywhere(!d.map.is_null() && d.rowIds == rowIds && d.map->getComm() == comm);
     if (!sameRows)
     {
         if (distributed)
@@ -370,7 +372,7 @@ solveResult pressureSolver::solve(const poissonSystem& system, std::vector<scala
         {
             d.map = Teuchos::rcp(new mapType(static_cast<Tpetra::global_size_t>(m), 0, comm));
         }
-        d.rowIds = system.rowIds;
+        d.rowIds = rowIds;
         d.M = Teuchos::null;
         d.rebuildNext = true;
     }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <sstream>
 
 namespace mps
 {
@@ -44,8 +45,11 @@ void functionObject::openFile(const functionObjectContext& context, const std::s
                               const std::string& header)
 {
     const std::filesystem::path dir = context.caseDir / "postProcessing" / name_ / context.startTimeName;
-    std::filesystem::create_directories(dir);
     path_ = dir / (fileName + ".dat");
+    comm_ = context.comm;
+    logging_ = true;
+    if (!comm_.master()) return;
+    std::filesystem::create_directories(dir);
     out_.open(path_);
     if (!out_) throw std::runtime_error("cannot write " + path_.string());
     out_ << header;
@@ -66,11 +70,19 @@ bool functionObject::due(scalar time)
 void functionObject::execute(const particles& p, scalar time, scalar dt)
 {
     update(p, time, dt);
-    if (out_.is_open() && due(time))
+    if (logging_ && due(time))
     {
-        out_ << time;
-        writeRow(out_, p, time);
-        out_ << "\n" << std::flush;
+        if (!comm_.parallel())
+        {
+            out_ << time;
+            writeRow(out_, p, time);
+            out_ << "\n" << std::flush;
+            return;
+        }
+        std::ostringstream row;
+        row << std::setprecision(10);
+        writeRow(row, p, time);
+        if (comm_.master()) out_ << time << row.str() << "\n" << std::flush;
     }
 }
 

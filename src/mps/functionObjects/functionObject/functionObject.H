@@ -19,11 +19,17 @@ Description
     write control says so. One whose results depend on the history (the
     overtopping counter) keeps a state in <time>/uniform/functionObjects, so
     a restart continues it.
+
+    Over several MPI ranks every rank executes every function object on its
+    own particles (p.owned()); the figures are reduced over the ranks
+    (context.comm) and rank 0 writes the file. A type that does this says
+    so (distributed()); the solver refuses the others with -parallel.
 \*---------------------------------------------------------------------------*/
 #pragma once
 
 #include "core/particles.H"
 #include "io/runTimeSelectionTable.H"
+#include "parallel/communicator.H"
 
 #include <filesystem>
 #include <fstream>
@@ -49,6 +55,8 @@ struct functionObjectContext
     //- Density [kg/m^3] and gravity [m/s^2]
     scalar rho = 0.0;
     vector g = vector::Zero();
+    //- The ranks of the run (one in a serial run)
+    parallel::communicator comm = parallel::communicator::self();
 };
 
 class functionObject
@@ -79,17 +87,24 @@ public:
     //- Path of the log file
     const std::filesystem::path& file() const { return path_; }
 
+    //- Does it reduce its figures over the ranks of a parallel run?
+    virtual bool distributed() const { return false; }
+
 protected:
     //- Without write control or file (tests)
     explicit functionObject(const std::string& name) : name_(name) {}
 
-    //- Open postProcessing/<name>/<startTime>/<fileName>.dat and write the header lines
+    //- Open postProcessing/<name>/<startTime>/<fileName>.dat and write the header lines (rank 0;
+    //  the others compute the rows with it and write nothing)
     void openFile(const functionObjectContext& context, const std::string& fileName, const std::string& header);
 
     //- Every step: follow the particles
     virtual void update(const particles&, scalar /*time*/, scalar /*dt*/) {}
-    //- At write times: the row after the time column, starting with a separator
+    //- At write times: the row after the time column, starting with a separator (on every rank)
     virtual void writeRow(std::ostream& os, const particles& p, scalar time) = 0;
+
+    //- The ranks of the run
+    const parallel::communicator& comm() const { return comm_; }
 
 private:
     bool due(scalar time);
@@ -101,6 +116,8 @@ private:
     scalar nextTime_ = 0.0;
     std::filesystem::path path_;
     std::ofstream out_;
+    bool logging_ = false;
+    parallel::communicator comm_ = parallel::communicator::self();
 };
 
 } // namespace mps

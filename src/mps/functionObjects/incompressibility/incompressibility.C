@@ -24,12 +24,13 @@ incompressibility::incompressibility(const std::string& name, const dictionary& 
              "# Time [s]\tmean |n*-n0|/n0 [-]\tmax |n*-n0|/n0 [-]\tinterior particles [-]\tV/V0 - 1 [-]\n");
 }
 
-incompressibility::figures incompressibility::measure(const particles& p, scalar n0, std::size_t n0Fluid)
+incompressibility::figures incompressibility::measure(const particles& p, scalar n0, std::size_t n0Fluid,
+                                                      const parallel::communicator& comm)
 {
     figures f;
     scalar sumError = 0.0, sumN = 0.0;
     std::size_t fluid = 0;
-    for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t i = 0; i < p.owned(); ++i)
     {
         if (p.type[i] != particleType::fluid) continue;
         ++fluid;
@@ -39,6 +40,16 @@ incompressibility::figures incompressibility::measure(const particles& p, scalar
         f.maxError = std::max(f.maxError, error);
         sumN += p.numberDensity[i];
         ++f.interior;
+    }
+    if (comm.parallel())
+    {
+        std::vector<double> sums{sumError, sumN, double(fluid), double(f.interior)};
+        comm.sum(sums);
+        sumError = sums[0];
+        sumN = sums[1];
+        fluid = std::size_t(sums[2]);
+        f.interior = std::size_t(sums[3]);
+        f.maxError = comm.max(f.maxError);
     }
     if (f.interior > 0)
     {
@@ -52,7 +63,7 @@ incompressibility::figures incompressibility::measure(const particles& p, scalar
 
 void incompressibility::update(const particles& p, scalar, scalar dt)
 {
-    if (startFluid_ == 0) startFluid_ = p.count(particleType::fluid);
+    if (startFluid_ == 0) startFluid_ = std::size_t(comm().sum(std::int64_t(p.count(particleType::fluid))));
     afterStep_ = dt > 0.0;
 }
 
@@ -64,7 +75,7 @@ void incompressibility::writeRow(std::ostream& os, const particles& p, scalar)
         os << "\tnan\tnan\t0\tnan";
         return;
     }
-    const figures f = measure(p, n0_, startFluid_);
+    const figures f = measure(p, n0_, startFluid_, comm());
     os << "\t" << f.meanError << "\t" << f.maxError << "\t" << f.interior << "\t" << f.volumeChange;
 }
 

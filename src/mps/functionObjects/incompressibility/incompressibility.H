@@ -47,8 +47,12 @@ public:
         //- V / V0 - 1
         scalar volumeChange = 0.0;
     };
-    //- The figures of particles p against a start of n0Fluid fluid particles
-    static figures measure(const particles& p, scalar n0, std::size_t n0Fluid);
+    //- The figures of particles p against a start of n0Fluid fluid particles (over the ranks of
+    //  comm: each its own particles)
+    static figures measure(const particles& p, scalar n0, std::size_t n0Fluid,
+                           const parallel::communicator& comm = parallel::communicator::self());
+
+    bool distributed() const override { return true; }
 
     std::string state() const override;
     void restoreState(const dictionary& d) override;

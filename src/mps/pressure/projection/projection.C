@@ -8,6 +8,7 @@
 #include "neighbour/neighbourList.H"
 #include "operators/laplacian/laplacianModel/laplacianModel.H"
 #include "operators/operators.H"
+#include "parallel/particleDistribution.H"
 #include "pressure/gradient/pressureGradient/pressureGradient.H"
 #include "pressure/source/ppeSource/ppeSource.H"
 
@@ -63,9 +64,20 @@ void projection::apply(particles& p, const neighbourList& nearList, const neighb
         phaseTimers::scope timer(timers, phaseTimers::operators);
         operators::numberDensity(p, nearList, disc_.reNumberDensity, p.numberDensity);
     }
+    if (distribution_)
+    {
+        phaseTimers::scope timer(timers, phaseTimers::halo);
+        distribution_->updateHalo(p.numberDensity);
+    }
     {
         phaseTimers::scope timer(timers, phaseTimers::freeSurface);
         criterion_.markFreeSurface(p, disc_.numberDensity.n0, list);
+    }
+    if (distribution_)
+    {
+        // A copy's flag is its owner's (the empty-cell test sees the owner's whole neighbourhood)
+        phaseTimers::scope timer(timers, phaseTimers::halo);
+        distribution_->updateHalo(p.freeSurface);
     }
     {
         phaseTimers::scope timer(timers, phaseTimers::assembly);
@@ -84,7 +96,8 @@ poissonSystem projection::solve(particles& p, const neighbourList& list, scalar 
     poissonSystem system;
     {
         phaseTimers::scope timer(timers, phaseTimers::assembly);
-        system = assemble(p, list, laplacian_, *source_, compressibility_, rho_, dt, solver_->newEntryStorage());
+        system = assemble(p, list, laplacian_, *source_, compressibility_, rho_, dt, solver_->newEntryStorage(),
+                          distribution_);
     }
 
     // Warm start from the previous pressure.
@@ -93,11 +106,16 @@ poissonSystem projection::solve(particles& p, const neighbourList& list, scalar 
     solveSystem(system, x, "p", time, timers);
 
     std::fill(p.pressure.begin(), p.pressure.end(), 0.0);
-    for (std::size_t r = 0; r < system.size(); ++r)
+    for (std::size_t r = 0; r < system.ownedRows; ++r)
     {
         // Dirichlet rows are p = 0 exactly, not to the solver's tolerance.
         const scalar value = system.dirichlet[r] ? 0.0 : x[r];
         p.pressure[system.particleOf[r]] = value;
+    }
+    if (distribution_)
+    {
+        phaseTimers::scope timer(timers, phaseTimers::halo);
+        distribution_->updateHalo(p.pressure);
     }
 
     if (system.referencedClusters > 0)
@@ -115,6 +133,13 @@ poissonSystem projection::solve(particles& p, const neighbourList& list, scalar 
         }
     }
     return system;
+}
+
+std::string projection::notDistributable() const
+{
+    if (reportDefect_) return "pressurePoisson.defectCorrections";
+    if (source_->usesVelocity()) return "a PPE source that sees the velocity (pressurePoisson.source)";
+    return {};
 }
 
 void projection::solveSystem(const poissonSystem& system, std::vector<scalar>& x, const std::string& what, scalar time,

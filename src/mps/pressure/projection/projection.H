@@ -67,6 +67,10 @@ namespace freeSurface
 {
 class freeSurfaceCriterion;
 }
+namespace parallel
+{
+class particleDistribution;
+}
 } // namespace mps
 
 namespace mps::pressure
@@ -111,6 +115,12 @@ public:
     const defectReport& lastDefect() const { return lastDefect_; }
     const linearSolver& solver() const { return *solver_; }
 
+    //- Take the step over the ranks of a distribution (null: serial): the PPE is solved over all
+    //  of them, and the halo copies get their owners' number density, flags and pressure
+    void setDistribution(const parallel::particleDistribution* distribution) { distribution_ = distribution; }
+    //- Does the case use what the step over several ranks does not have yet? (its name, or empty)
+    std::string notDistributable() const;
+
 private:
     //- Assembles and solves the PPE into p.pressure (not clipped); returns the system
     poissonSystem solve(particles& p, const neighbourList& list, scalar dt, scalar time, phaseTimers& timers);
@@ -144,6 +154,7 @@ private:
     solveResult lastSolve_;
     bool onPredictedPositions_;
     statistics statistics_;
+    const parallel::particleDistribution* distribution_ = nullptr;
     bool warnedEnclosedWater_ = false;
 };
 

@@ -81,7 +81,8 @@ particleRegularisation::correction collision::apply(particles& p, const neighbou
                         if (predicted) p.position[i] += dt * changes[i];
                     });
     correction result;
-    for (std::size_t i = 0; i < p.size(); ++i)
+    // This rank's particles (halo copies are counted by their owners)
+    for (std::size_t i = 0; i < p.owned(); ++i)
     {
         if (!collided[i]) continue;
         ++result.particles;
