@@ -34,7 +34,7 @@ include(GoogleTest)
 gtest_discover_tests(unitTests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 # Regression: the tutorials run as a user runs them (copied, Allrun), then checked.
-foreach(checker damBreakFront hydrostaticPressure compareStates droplet surfaceLayers surfaceDepth waveHeight)
+foreach(checker damBreakFront hydrostaticPressure compareStates compareRuns droplet surfaceLayers surfaceDepth waveHeight)
   add_executable(${checker} regression/${checker}.C)
   target_link_libraries(${checker} PRIVATE mps::core)
   set_target_properties(${checker} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
@@ -104,6 +104,22 @@ endfunction()
 tutorial_test(damBreak damBreak front
   COMMAND damBreakFront ${runs}/damBreak ${CMAKE_CURRENT_SOURCE_DIR}/data/koshizuka_oka_1996_front.csv 0.175 0.10)
 tutorial_test(hydrostatic hydrostatic pressure COMMAND hydrostaticPressure ${runs}/hydrostatic 1.0 0.05)
+
+# Over several MPI ranks (doc/parallel.md): the dam break and the hydrostatic tank on 1, 2 and 4 ranks
+# (4 oversubscribe 2 cores) against the serial runs above, at every written time: every particle
+# once; the dam break's front within 0.5 % to the end, the tank's bottom pressure within 0.5 % to
+# 0.5 s (after which its noise parts two serial runs as well: compareRuns.C).
+foreach(ranks 1 2 4)
+  regression_test(parallelDamBreak.np${ranks} ${scripts}/parallel.sh ${tutorials}/damBreak ${runs}/parallelDamBreak${ranks}
+    ${runs}/damBreak ${ranks} front inf $<TARGET_FILE:compareRuns>)
+  regression_test(parallelHydrostatic.np${ranks} ${scripts}/parallel.sh ${tutorials}/hydrostatic
+    ${runs}/parallelHydrostatic${ranks} ${runs}/hydrostatic ${ranks} front,bottomPressure 0.5
+    $<TARGET_FILE:compareRuns>)
+  set_tests_properties(regression.parallelDamBreak.np${ranks} PROPERTIES FIXTURES_REQUIRED damBreak PROCESSORS 2
+    LABELS "regression;mpi")
+  set_tests_properties(regression.parallelHydrostatic.np${ranks} PROPERTIES FIXTURES_REQUIRED hydrostatic
+    PROCESSORS 2 LABELS "regression;mpi")
+endforeach()
 
 regression_test(restart ${scripts}/restart.sh ${tutorials}/damBreak ${runs}/restart $<TARGET_FILE:compareStates> 0.05 0.1
   mpsSolution.maxSteps 0)
