@@ -121,6 +121,17 @@ foreach(ranks 1 2 4)
     PROCESSORS 2 LABELS "regression;mpi")
 endforeach()
 
+# ... a 2-rank run restarted on 1 and on 3 ranks; a blow-up in one sub-domain and water leaving the
+# domain on 2 ranks; and the errors of a parallel run, each said once by one rank, none a hang.
+regression_test(parallelRestart ${scripts}/parallelRestart.sh ${tutorials}/damBreak ${runs}/parallelRestart
+  $<TARGET_FILE:compareStates> 0.05 0.1 1e-6)
+regression_test(parallelBlowUp ${scripts}/blowUp.sh ${tutorials}/hydrostatic ${runs}/parallelBlowUp 2)
+regression_test(parallelLeaving ${scripts}/leaving.sh ${tutorials}/damBreak ${runs}/parallelLeaving 2)
+regression_test(parallelErrors ${scripts}/parallelErrors.sh ${tutorials}/damBreak ${tutorials}/waveFlume
+  ${runs}/parallelErrors)
+set_tests_properties(regression.parallelRestart regression.parallelBlowUp regression.parallelLeaving
+  regression.parallelErrors PROPERTIES PROCESSORS 2 LABELS "regression;mpi")
+
 regression_test(restart ${scripts}/restart.sh ${tutorials}/damBreak ${runs}/restart $<TARGET_FILE:compareStates> 0.05 0.1
   mpsSolution.maxSteps 0)
 regression_test(badInput ${scripts}/badInput.sh ${tutorials}/damBreak ${runs}/badInput)

@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
 # Water leaving an open domain is removed and counted, not silently dropped, with `domain: {leaving:
 # remove}` in system/mpsSchemes:
-#     leaving.sh TUTORIAL_DIR WORK_DIR
+#     leaving.sh TUTORIAL_DIR WORK_DIR [RANKS]
 # The dam break with the tank's right wall taken away and the floor cut short at x = 0.4 m: the
-# surge runs off the end of the floor and falls out of the bottom of the domain.
+# surge runs off the end of the floor and falls out of the bottom of the domain. With RANKS, over
+# that many MPI ranks (-parallel): the water of every rank counted.
 set -uo pipefail
-tutorial=$1; work=$2
+tutorial=$1; work=$2; ranks=${3:-}
 . "${MPS_PROJECT_DIR:?}/etc/bashrc"
+. "$(dirname "$0")/mpiEnvironment.sh"
 . "$(dirname "$0")/waterBalance.sh"
 rm -rf "$work"; mkdir -p "$(dirname "$work")"; cp -r "$tutorial" "$work"; cd "$work" || exit 1
 ./Allclean
@@ -17,7 +19,14 @@ sed -i 's/^endTime:.*/endTime: 0.45/' system/controlDict
 fail() { echo "FAIL: $*"; exit 1; }
 grep -q '\[0.4, 0\]\]' system/particleDict || fail "could not open the tank"
 mpsParticleGen -case . > log.mpsParticleGen 2>&1 || fail "mpsParticleGen failed"
-mpsOvertoppingFoam -case . > log.mpsOvertoppingFoam 2>&1 || fail "the run stopped (exit $?): $(grep -A1 FATAL log.mpsOvertoppingFoam)"
+if [ -n "$ranks" ]; then
+    sed -i "s/^numberOfSubdomains:.*/numberOfSubdomains: $ranks/" system/decomposeParDict
+    # shellcheck disable=SC2086
+    OMP_NUM_THREADS=1 timeout 600 mpirun -np "$ranks" $MPS_MPIRUN_OPTIONS mpsOvertoppingFoam -parallel -case . \
+        > log.mpsOvertoppingFoam 2>&1 || fail "the run stopped (exit $?): $(grep -A1 FATAL log.mpsOvertoppingFoam)"
+else
+    mpsOvertoppingFoam -case . > log.mpsOvertoppingFoam 2>&1 || fail "the run stopped (exit $?): $(grep -A1 FATAL log.mpsOvertoppingFoam)"
+fi
 read -r initial final removed < <(waterBalance log.mpsOvertoppingFoam)
 echo "fluid particles: $initial at the start, $final at the end, $removed removed"
 [ -n "$initial" ] && [ -n "$final" ] || fail "no particle counts in the log"

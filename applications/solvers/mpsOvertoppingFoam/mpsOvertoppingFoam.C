@@ -55,6 +55,14 @@ void listModels(std::ostream& os)
     }
 }
 
+//- An error message in one write after the log so far, so that mpirun, which forwards each rank's
+//  stdout and stderr separately, cannot cut it with lines of the log
+void sayError(const std::string& message)
+{
+    std::cout << std::flush;
+    std::cerr << message << std::flush;
+}
+
 double elapsed(std::chrono::steady_clock::time_point start)
 {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -178,8 +186,8 @@ int mpsSolver::run()
                 // Over several ranks every rank has the same diagnosis (the checks are collective)
                 writeLastGoodState();
                 if (comm().master())
-                    std::cerr << "\n--> FOAM FATAL ERROR: " << e.what() << "\n    last good state: time "
-                              << timeName(rollback_.saved().time, control_.timePrecision) << "\n";
+                    sayError("\n--> FOAM FATAL ERROR: " + std::string(e.what()) + "\n    last good state: time "
+                             + timeName(rollback_.saved().time, control_.timePrecision) + "\n");
                 std::cout << "\nStopped with a diagnosis at time " << time_ << " (see stderr)\n";
                 return 2;
             }
@@ -273,15 +281,14 @@ int main(int argc, char* argv[])
     catch (const inputError& e)
     {
         // Every rank reads the same files and meets the same error: rank 0 says it.
-        if (world.master()) std::cerr << "\n--> FOAM FATAL IO ERROR:\n" << e.what() << "\n";
+        if (world.master()) sayError("\n--> FOAM FATAL IO ERROR:\n" + std::string(e.what()) + "\n");
         return 1;
     }
     catch (const std::exception& e)
     {
         // Possibly on this rank alone, whose partners would wait for it: it says so and stops all.
-        std::cerr << "\n--> FOAM FATAL ERROR" << (world.parallel() ? " on rank " + std::to_string(world.rank()) : "")
-                  << ":\n"
-                  << e.what() << "\n";
+        sayError("\n--> FOAM FATAL ERROR" + (world.parallel() ? " on rank " + std::to_string(world.rank()) : "") + ":\n"
+                 + e.what() + "\n");
         if (world.parallel()) world.abort(1);
         return 1;
     }
