@@ -213,8 +213,15 @@ int mpsSolver::run()
     const auto fluid =
         static_cast<std::size_t>(comm().sum(static_cast<std::int64_t>(particles_.count(particleType::fluid))));
     if (parallel_)
+    {
+        // The halo at the end, for the model of communication against sub-domain size (doc/parallel.md)
+        const std::int64_t mine = static_cast<std::int64_t>(particles_.owned());
+        const std::int64_t copies = static_cast<std::int64_t>(particles_.halo);
+        const double share = mine > 0 ? double(copies) / double(mine) : 0.0;
         std::cout << "Ranks: " << comm().size() << "; partitioned " << statistics_.partitions
-                  << " times; phase times are the largest of the ranks'\n";
+                  << " times; halo copies at the end: " << comm().sum(copies) << " over all ranks, the largest "
+                  << comm().max(share) << " of a rank's own particles; phase times are the largest of the ranks'\n";
+    }
     statistics_.report(std::cout, index_ - startIndex_, total, fluid, elapsed(wallStart), projection_->solves(),
                        timers_.largestOver(comm()));
     return 0;
