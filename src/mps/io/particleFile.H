@@ -50,8 +50,8 @@ void writeParticlePiece(const std::filesystem::path& summary, const particles& p
                         const particleFileInfo& info, int piece, int pieces,
                         const std::vector<std::string>* optional = nullptr);
 
-//- Read a particle file (.vtp, or the pieces of a .pvtp as one); throws inputError naming the file and the missing
-//array on a bad file
+//- Read a particle file (.vtp, or the pieces of a .pvtp as one); throws inputError naming the file
+//  and the missing array on a bad file
 particles readParticleFile(const std::filesystem::path& file, particleFileInfo& info);
 
 } // namespace mps
