@@ -53,17 +53,9 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir, bool parallel) : case
               << " dummy)\n";
     if (parallel)
     {
-        // Every rank has read all the particles (of one file or of the pieces of a parallel run, on
-        // any number of ranks); each keeps a block of them by index, and the first step's lists
-        // partition them by space (Zoltan2) and send each to its sub-domain.
         decomposition_ = parallel::decomposeParDict::read(caseDir_, comm().size());
         parallel_ = comm().parallel();
-        const std::size_t n = particles_.size(), rank = comm().rank(), ranks = comm().size();
-        std::vector<std::int32_t> block;
-        for (std::size_t i = n * rank / ranks; i < n * (rank + 1) / ranks; ++i) block.push_back(std::int32_t(i));
-        if (parallel_) particles_.permute(block);
-        distribution_.ownAll(particles_);
-        std::cout << "Parallel run on " << ranks << " ranks (system/decomposeParDict: " << decomposition_.method
+        std::cout << "Parallel run on " << comm().size() << " ranks (system/decomposeParDict: " << decomposition_.method
                   << ", maxImbalance " << decomposition_.maxImbalance << ")\n";
     }
 
@@ -99,7 +91,12 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir, bool parallel) : case
     search.checkUnknownKeys();
     schemes.checkUnknownKeys();
 
-    // Waves: only in cases that have constant/waveProperties.
+    // Waves: only in cases that have constant/waveProperties. Not yet over several ranks: refused
+    // before the wave maker measures anything (it would see every rank's particles alike, but
+    // write its logs from every rank).
+    if (parallel_ && std::filesystem::exists(caseDir_ / "constant/waveProperties"))
+        throw inputError("constant/waveProperties: a wave maker or absorption is not available in a run over several "
+                         "ranks (-parallel) yet; run the case without -parallel and mpirun");
     if (std::filesystem::exists(caseDir_ / "constant/waveProperties"))
     {
         const dictionary waves = dictionary::read(caseDir_, "constant/waveProperties");
@@ -141,7 +138,16 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir, bool parallel) : case
     {
         checkDistributable();
         projection_->setDistribution(&distribution_);
+        // Every rank has read all the particles (of one file, or of the pieces of a parallel run on
+        // any number of ranks) and built the models from them alike; now each keeps a block of
+        // them by index, and the first step's lists partition them by space (Zoltan2) and send
+        // each to its sub-domain.
+        const std::size_t n = particles_.size(), rank = comm().rank(), ranks = comm().size();
+        std::vector<std::int32_t> block;
+        for (std::size_t i = n * rank / ranks; i < n * (rank + 1) / ranks; ++i) block.push_back(std::int32_t(i));
+        particles_.permute(block);
     }
+    distribution_.ownAll(particles_);
     for (auto& f : functionObjects_) f->execute(particles_, time_, 0.0);
 
     std::cout << "l0 = " << disc_.l0 << " m; radii [l0]: numberDensity " << disc_.reNumberDensity / disc_.l0

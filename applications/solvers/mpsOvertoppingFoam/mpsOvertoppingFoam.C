@@ -22,7 +22,9 @@ Usage
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 
 using namespace mps;
@@ -73,15 +75,33 @@ double elapsed(std::chrono::steady_clock::time_point start)
 void mpsSolver::rereadControlDict()
 {
     if (!control_.runTimeModifiable) return;
-    const auto stamp = std::filesystem::last_write_time(caseDir_ / "system/controlDict");
-    if (stamp == controlDictStamp_) return;
-    controlDictStamp_ = stamp;
+    // Over several ranks rank 0 looks at the file and sends its text: every rank takes the same
+    // settings at the same step (the step's end, the write times and the checks are collective).
+    std::string text;
+    bool changed = false;
+    if (comm().master())
+    {
+        const auto stamp = std::filesystem::last_write_time(caseDir_ / "system/controlDict");
+        changed = stamp != controlDictStamp_;
+        controlDictStamp_ = stamp;
+        if (changed)
+        {
+            std::ifstream in(caseDir_ / "system/controlDict");
+            text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+        }
+    }
+    if (comm().parallel())
+    {
+        changed = comm().any(changed);
+        if (changed) comm().broadcast(text);
+    }
+    if (!changed) return;
     try
     {
-        const timeControl changed = timeControl::read(caseDir_);
-        checkFixedDeltaT(changed);
-        checkWriteFields(changed);
-        control_ = changed;
+        const timeControl changedControl = timeControl::read(dictionary::parse(text, "system/controlDict"));
+        checkFixedDeltaT(changedControl);
+        checkWriteFields(changedControl);
+        control_ = changedControl;
         std::cout << "Re-read system/controlDict\n";
     }
     catch (const inputError& e)
@@ -289,6 +309,12 @@ int main(int argc, char* argv[])
     {
         // Every rank reads the same files and meets the same error: rank 0 says it.
         if (world.master()) sayError("\n--> FOAM FATAL IO ERROR:\n" + std::string(e.what()) + "\n");
+        return 1;
+    }
+    catch (const parallel::collectiveError& e)
+    {
+        // Every rank has it (communicator::firstError): rank 0 says it, and all stop.
+        if (world.master()) sayError("\n--> FOAM FATAL ERROR:\n" + std::string(e.what()) + "\n");
         return 1;
     }
     catch (const std::exception& e)

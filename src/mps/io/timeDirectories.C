@@ -117,7 +117,11 @@ void writeTimeDirectory(const fs::path& caseDir, const std::string& name, const 
                 error = e.what();
             }
         }
-        if (const std::string first = comm.firstError(error); !first.empty()) throw std::runtime_error(first);
+        if (const std::string first = comm.firstError(error); !first.empty())
+        {
+            if (comm.parallel()) throw parallel::collectiveError(first);
+            throw std::runtime_error(first);
+        }
     };
     stage(comm.master(),
           [&]
@@ -126,10 +130,21 @@ void writeTimeDirectory(const fs::path& caseDir, const std::string& name, const 
               fs::create_directories(tmp / "uniform");
           });
     if (comm.parallel())
+    {
+        // VTK's parallel writer meets the other ranks inside; a rank that failed before that would
+        // leave them waiting, so each first makes sure it can write its piece at all.
+        const fs::path piece = tmp / ("particles_" + std::to_string(comm.rank()) + ".vtp");
+        stage(true,
+              [&]
+              {
+                  std::ofstream probe(piece);
+                  if (!probe) throw std::runtime_error("cannot write " + piece.string());
+              });
         stage(true,
               [&] {
                   writeParticlePiece(tmp / "particles.pvtp", p, owned, info, comm.rank(), comm.size(), optionalFields);
               });
+    }
     stage(comm.master(),
           [&]
           {

@@ -23,12 +23,21 @@ Description
 #include "parallel/byteBuffer.H"
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <vector>
 
 namespace mps::parallel
 {
+
+//- An error that every rank of the run has met, with the same message (communicator::firstError):
+//  rank 0 says it, and every rank stops on its own, without MPI_Abort
+class collectiveError : public std::runtime_error
+{
+public:
+    using std::runtime_error::runtime_error;
+};
 
 class communicator
 {

@@ -1,5 +1,7 @@
 #include "parallel/particleDistribution.H"
 
+#include "core/blowUp.H"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -86,7 +88,8 @@ std::size_t particleDistribution::migrate(particles& p)
         else
             leaving[r].push_back(static_cast<std::int32_t>(i));
     }
-    if (const std::string error = comm_.firstError(lost); !error.empty()) throw std::runtime_error(error);
+    // A non-finite position: a blow-up, met by every rank together
+    if (const std::string error = comm_.firstError(lost); !error.empty()) throw blowUp(error);
     std::vector<byteBuffer> out(comm_.size());
     std::size_t sent = 0;
     for (int r = 0; r < comm_.size(); ++r)

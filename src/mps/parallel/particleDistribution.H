@@ -60,7 +60,7 @@ public:
     void dropHalo(particles& p);
     //- Send the owned particles outside this rank's box to the ranks that own them (collective;
     //  the halo must be dropped first); what arrives is appended. Returns the particles sent.
-    //  A particle in no box (a non-finite position) is a std::runtime_error naming it.
+    //  A particle in no box (a non-finite position) is a blowUp naming it, on every rank.
     std::size_t migrate(particles& p);
     //- Append copies of the other ranks' particles within width of every particle of this rank
     //  (collective): those within width of its box, and more for a rank whose particles are out of

@@ -12,11 +12,20 @@ Description
 #include "pressure/poissonSystem.H"
 
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace mps::pressure
 {
+
+//- A Krylov breakdown the solver could not cure. Its convergence is decided from values reduced
+//  over all ranks, so over several ranks every rank meets it together.
+class solveBreakdown : public std::runtime_error
+{
+public:
+    using std::runtime_error::runtime_error;
+};
 
 struct solveResult
 {

@@ -175,11 +175,11 @@ struct pressureSolver::impl
         preconditionerAge = 0;
     }
     //- The error of a Krylov breakdown that a new preconditioner did not cure
-    std::runtime_error breakdown(const std::string& when, const std::string& failure) const
+    solveBreakdown breakdown(const std::string& when, const std::string& failure) const
     {
-        return std::runtime_error(solverName + " + " + preconditionerType + " broke down " + when + ": " + failure
-                                  + " (a preconditioner that is not positive definite; choose another one in "
-                                    "system/mpsSolution)");
+        return solveBreakdown(solverName + " + " + preconditionerType + " broke down " + when + ": " + failure
+                              + " (a preconditioner that is not positive definite; choose another one in "
+                                "system/mpsSolution)");
     }
     //- Belos solve of A x = b, preconditioned by M if there is one; returns converged, sets
     //  iterations. A breakdown (CG meeting a preconditioner that is not positive definite) is not

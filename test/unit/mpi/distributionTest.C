@@ -1,5 +1,6 @@
 // The communicator, Zoltan2's partition, the migration of particles and the halo, on the ranks of
 // the run (1 to 4).
+#include "core/blowUp.H"
 #include "core/particles.H"
 #include "parallel/communicator.H"
 #include "parallel/particleDistribution.H"
@@ -289,7 +290,7 @@ TEST(particleDistribution, aParticleInNoBoxIsNamed)
     {
         dist.migrate(p);
     }
-    catch (const std::runtime_error& e)
+    catch (const blowUp& e)
     {
         threw = true;
         EXPECT_EQ(std::string(e.what()).find("on rank 0: particle " + std::to_string(comm.allGather(bad)[0])), 0)

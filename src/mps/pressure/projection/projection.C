@@ -151,6 +151,9 @@ void projection::solveSystem(const poissonSystem& system, std::vector<scalar>& x
     }
     catch (const std::runtime_error& e)
     {
+        // Over several ranks only a breakdown is met by every rank together; anything else may be
+        // one rank's, which must stop them all (the solver's main), not wait for them here.
+        if (system.distributed && !dynamic_cast<const solveBreakdown*>(&e)) throw;
         std::ostringstream os;
         os << "the pressure solve (" << what << ") failed at time " << time << " (" << system.unknowns()
            << " unknowns): " << e.what();
