@@ -197,7 +197,7 @@ Teuchos::RCP<operatorType> pressureSolver::impl::buildPreconditioner(const Teuch
         if (!muelu.isParameter("verbosity")) muelu.set("verbosity", std::string("none"));
         if (A->getComm()->getSize() > 1 && !muelu.isParameter("coarse: type"))
         {
-            // The default coarse solve (KLU2 through Amesos2) left CG unconverged on 2 ranks (the
+            // The default coarse solve (a direct one through Amesos2) left CG unconverged on 2 ranks (the
             // distributed test system: no convergence in 2000 iterations); symmetric Gauss-Seidel
             // sweeps on the coarse level keep the V-cycle symmetric, as CG needs.
             muelu.set("coarse: type", std::string("RELAXATION"));
