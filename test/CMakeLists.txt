@@ -129,8 +129,12 @@ regression_test(parallelBlowUp ${scripts}/blowUp.sh ${tutorials}/hydrostatic ${r
 regression_test(parallelLeaving ${scripts}/leaving.sh ${tutorials}/damBreak ${runs}/parallelLeaving 2)
 regression_test(parallelErrors ${scripts}/parallelErrors.sh ${tutorials}/damBreak ${tutorials}/waveFlume
   ${runs}/parallelErrors)
+# The function objects that reduce over the ranks (wave gauges, pressure probes, energy,
+# incompressibility) write the serial run's rows, on 2 ranks, to 1e-6.
+regression_test(parallelFunctionObjects ${scripts}/parallelFunctionObjects.sh ${tutorials}/hydrostatic
+  ${runs}/parallelFunctionObjects 2 1e-6)
 set_tests_properties(regression.parallelRestart regression.parallelBlowUp regression.parallelLeaving
-  regression.parallelErrors PROPERTIES PROCESSORS 2 LABELS "regression;mpi")
+  regression.parallelErrors regression.parallelFunctionObjects PROPERTIES PROCESSORS 2 LABELS "regression;mpi")
 
 regression_test(restart ${scripts}/restart.sh ${tutorials}/damBreak ${runs}/restart $<TARGET_FILE:compareStates> 0.05 0.1
   mpsSolution.maxSteps 0)

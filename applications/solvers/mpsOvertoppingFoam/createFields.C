@@ -201,5 +201,7 @@ void mpsSolver::checkDistributable() const
     if (const std::string what = projection_->notDistributable(); !what.empty()) refuse("system/mpsSchemes", what);
     if (waveMaker_ || absorption_) refuse("constant/waveProperties", "a wave maker or absorption");
     for (const auto& f : functionObjects_)
-        if (!f->distributed()) refuse("system/controlDict", "the function object '" + f->name() + "'");
+        if (!f->distributed())
+            refuse("system/controlDict", "the function object '" + f->name()
+                                             + "' (overtopping, and energy with byClass, keep a history a particle)");
 }

@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace mps::functionObjects
 {
@@ -32,14 +33,21 @@ scalar energy::particleEnergy(const particles& p, std::size_t i) const
     return mass_ * (0.5 * p.velocity[i].squaredNorm() - g_.dot(p.position[i]));
 }
 
-energy::figures energy::measure(const particles& p, scalar m, const vector& g)
+energy::figures energy::measure(const particles& p, scalar m, const vector& g, const parallel::communicator& comm)
 {
     figures f;
-    for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t i = 0; i < p.owned(); ++i)
     {
         if (p.type[i] != particleType::fluid) continue;
         f.kinetic += 0.5 * m * p.velocity[i].squaredNorm();
         f.potential -= m * g.dot(p.position[i]);
+    }
+    if (comm.parallel())
+    {
+        std::vector<double> sums{f.kinetic, f.potential};
+        comm.sum(sums);
+        f.kinetic = sums[0];
+        f.potential = sums[1];
     }
     return f;
 }
@@ -49,7 +57,7 @@ void energy::update(const particles& p, scalar, scalar)
     if (byClass_)
     {
         // The first call (the starting state, also of a restart) only records the energies.
-        for (std::size_t i = 0; i < p.size(); ++i)
+        for (std::size_t i = 0; i < p.owned(); ++i)
         {
             if (p.type[i] != particleType::fluid) continue;
             const scalar e = particleEnergy(p, i);
@@ -60,14 +68,14 @@ void energy::update(const particles& p, scalar, scalar)
         }
     }
     if (started_) return;
-    const figures f = measure(p, mass_, g_);
+    const figures f = measure(p, mass_, g_, comm());
     startTotal_ = f.kinetic + f.potential;
     started_ = true;
 }
 
 void energy::writeRow(std::ostream& os, const particles& p, scalar)
 {
-    const figures f = measure(p, mass_, g_);
+    const figures f = measure(p, mass_, g_, comm());
     const scalar total = f.kinetic + f.potential;
     os << "\t" << f.kinetic << "\t" << f.potential << "\t" << total << "\t" << total - startTotal_;
     if (byClass_) os << "\t" << surfaceChange_ << "\t" << belowSurfaceChange_;

@@ -53,7 +53,12 @@ public:
         scalar potential = 0.0;
     };
     //- The energies of the fluid particles of p, each of mass m, under gravity g
-    static figures measure(const particles& p, scalar m, const vector& g);
+    static figures measure(const particles& p, scalar m, const vector& g,
+                           const parallel::communicator& comm = parallel::communicator::self());
+
+    //- Over several ranks without `byClass` (whose per-particle history does not follow a particle
+    //  to another rank yet)
+    bool distributed() const override { return !byClass_; }
 
     std::string state() const override;
     void restoreState(const dictionary& d) override;

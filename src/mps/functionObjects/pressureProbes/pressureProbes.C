@@ -5,6 +5,7 @@
 
 #include <limits>
 #include <sstream>
+#include <vector>
 
 namespace mps::functionObjects
 {
@@ -27,22 +28,29 @@ pressureProbes::pressureProbes(const std::string& name, const dictionary& d, con
     openFile(context, "p", header.str());
 }
 
-scalar pressureProbes::sample(const particles& p, const vector& x, scalar radius)
+scalar pressureProbes::sample(const particles& p, const vector& x, scalar radius, const parallel::communicator& comm)
 {
     scalar sumW = 0.0, sumWp = 0.0;
-    for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t i = 0; i < p.owned(); ++i)
     {
         if (p.type[i] == particleType::dummy) continue;
         const scalar w = kernel::weight((p.position[i] - x).norm(), radius);
         sumW += w;
         sumWp += w * p.pressure[i];
     }
+    if (comm.parallel())
+    {
+        std::vector<double> sums{sumW, sumWp};
+        comm.sum(sums);
+        sumW = sums[0];
+        sumWp = sums[1];
+    }
     return sumW > 0.0 ? sumWp / sumW : std::numeric_limits<scalar>::quiet_NaN();
 }
 
 void pressureProbes::writeRow(std::ostream& os, const particles& p, scalar)
 {
-    for (const vector& x : points_) os << "\t" << sample(p, x, radius_);
+    for (const vector& x : points_) os << "\t" << sample(p, x, radius_, comm());
 }
 
 } // namespace mps::functionObjects

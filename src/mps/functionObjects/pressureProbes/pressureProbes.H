@@ -30,7 +30,10 @@ public:
     pressureProbes(const std::string& name, const dictionary& d, const functionObjectContext& context);
 
     //- Interpolated pressure at x [Pa]
-    static scalar sample(const particles& p, const vector& x, scalar radius);
+    static scalar sample(const particles& p, const vector& x, scalar radius,
+                         const parallel::communicator& comm = parallel::communicator::self());
+
+    bool distributed() const override { return true; }
 
 protected:
     void writeRow(std::ostream& os, const particles& p, scalar time) override;

@@ -35,11 +35,11 @@ struct column
     scalar volume = 0.0, lowest = std::numeric_limits<scalar>::max();
 };
 
-column columnAt(const particles& p, scalar x, scalar l0)
+column columnAt(const particles& p, scalar x, scalar l0, const parallel::communicator& comm)
 {
     const scalar halfWidth = 2.0 * l0;
     column c;
-    for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t i = 0; i < p.owned(); ++i)
     {
         if (p.type[i] != particleType::fluid) continue;
         const scalar d = std::abs(p.position[i].x() - x);
@@ -47,23 +47,31 @@ column columnAt(const particles& p, scalar x, scalar l0)
         c.volume += l0 * l0 * (1.0 - d / halfWidth) / halfWidth;
         c.lowest = std::min(c.lowest, p.position[i].y());
     }
+    if (comm.parallel())
+    {
+        c.volume = comm.sum(c.volume);
+        c.lowest = comm.min(c.lowest);
+    }
     return c;
 }
 
 } // namespace
 
-scalar waveGauges::surfaceHeight(const particles& p, scalar x, scalar l0)
+scalar waveGauges::surfaceHeight(const particles& p, scalar x, scalar l0, const parallel::communicator& comm)
 {
-    const column c = columnAt(p, x, l0);
+    const column c = columnAt(p, x, l0, comm);
     if (c.volume == 0.0) return std::numeric_limits<scalar>::quiet_NaN();
     return c.lowest - 0.5 * l0 + c.volume;
 }
 
-scalar waveGauges::waterColumn(const particles& p, scalar x, scalar l0) { return columnAt(p, x, l0).volume; }
+scalar waveGauges::waterColumn(const particles& p, scalar x, scalar l0, const parallel::communicator& comm)
+{
+    return columnAt(p, x, l0, comm).volume;
+}
 
 void waveGauges::writeRow(std::ostream& os, const particles& p, scalar)
 {
-    for (const double x : x_) os << "\t" << surfaceHeight(p, x, l0_);
+    for (const double x : x_) os << "\t" << surfaceHeight(p, x, l0_, comm());
 }
 
 } // namespace mps::functionObjects

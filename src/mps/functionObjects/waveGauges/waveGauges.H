@@ -39,14 +39,19 @@ class waveGauges : public functionObject
 public:
     waveGauges(const std::string& name, const dictionary& d, const functionObjectContext& context);
 
-    //- Surface height at x [m] (NaN without water there)
-    static scalar surfaceHeight(const particles& p, scalar x, scalar l0);
+    //- Surface height at x [m] (NaN without water there), over the ranks of comm (each its own
+    //  particles; collective)
+    static scalar surfaceHeight(const particles& p, scalar x, scalar l0,
+                                const parallel::communicator& comm = parallel::communicator::self());
 
     //- The water over the bed at x [m]: sum l0^2 K(x_i - x), the column without the bed's level
     //  (0 without water there). Over a bed that does not move this is what changes with the
     //  surface; the lowest particle, from which surfaceHeight takes the bed, moves in the corner of a
     //  moving paddle.
-    static scalar waterColumn(const particles& p, scalar x, scalar l0);
+    static scalar waterColumn(const particles& p, scalar x, scalar l0,
+                              const parallel::communicator& comm = parallel::communicator::self());
+
+    bool distributed() const override { return true; }
 
 protected:
     void writeRow(std::ostream& os, const particles& p, scalar time) override;

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# The function objects over several MPI ranks write what the serial run writes: the hydrostatic tank
+# to 0.3 s (before round-off parts the runs, doc/parallel.md) with wave gauges, pressure probes and
+# the energy, serial and on RANKS ranks; every column of every row within TOLERANCE (relative to the
+# column's largest value):
+#     parallelFunctionObjects.sh TUTORIAL_DIR WORK_DIR RANKS TOLERANCE
+set -euo pipefail
+tutorial=$1; work=$2; ranks=$3; tolerance=$4
+export MPS_PROJECT_DIR=${MPS_PROJECT_DIR:?}
+. "$MPS_PROJECT_DIR/etc/bashrc"
+. "$(dirname "$0")/mpiEnvironment.sh"
+export OMP_NUM_THREADS=1
+make()
+{
+    rm -rf "$1"; mkdir -p "$(dirname "$1")"; cp -r "$tutorial" "$1"; "$1/Allclean"
+    sed -i 's/^endTime:.*/endTime: 0.3/; s/^writeInterval:.*/writeInterval: 0.1/' "$1/system/controlDict"
+    cat >> "$1/system/controlDict" <<'END'
+functions:
+  gauges:
+    type: waveGauges
+    x: [0.1, 0.25, 0.48]
+  probes:
+    type: pressureProbes
+    points: [[0.1, 0.02], [0.25, 0.1], [0.49, 0.05]]
+  energy:
+    type: energy
+END
+    sed -i "s/^numberOfSubdomains:.*/numberOfSubdomains: $ranks/" "$1/system/decomposeParDict"
+}
+make "$work/serial"; make "$work/parallel"
+(cd "$work/serial" && ./Allrun)
+(cd "$work/parallel" && ./Allrun-parallel)
+for f in gauges/0/surfaceHeight.dat probes/0/p.dat energy/0/energy.dat incompressibility/0/incompressibility.dat; do
+    /usr/bin/python3 - "$work/serial/postProcessing/$f" "$work/parallel/postProcessing/$f" "$tolerance" <<'END'
+import math, sys
+def rows(path):
+    return [[float(v) for v in line.split()] for line in open(path) if line.strip() and not line.startswith('#')]
+a, b, tolerance = rows(sys.argv[1]), rows(sys.argv[2]), float(sys.argv[3])
+name = '/'.join(sys.argv[1].split('/')[-3:])
+if len(a) != len(b) or not a:
+    sys.exit(f"FAIL {name}: {len(a)} rows serial, {len(b)} parallel")
+worst = 0.0
+for column in range(len(a[0])):
+    scale = max(abs(r[column]) for r in a if not math.isnan(r[column])) or 1.0
+    for ra, rb in zip(a, b):
+        if math.isnan(ra[column]) != math.isnan(rb[column]):
+            sys.exit(f"FAIL {name}: NaN in one run only at time {ra[0]}")
+        if not math.isnan(ra[column]):
+            worst = max(worst, abs(ra[column] - rb[column]) / scale)
+print(f"{name}: {len(a)} rows, largest relative difference {worst:.3g} (tolerance {tolerance})")
+if worst > tolerance:
+    sys.exit(f"FAIL {name}")
+END
+done
+echo "PASS (parallelFunctionObjects)"
