@@ -18,10 +18,7 @@ mpsParticleGen -case . > log.mpsParticleGen 2>&1 || exit 1
 file=particles.vtp
 if [ -n "$ranks" ]; then
     file=particles.pvtp
-    sed -i "s/^numberOfSubdomains:.*/numberOfSubdomains: $ranks/" system/decomposeParDict
-    # shellcheck disable=SC2086
-    OMP_NUM_THREADS=1 timeout 600 mpirun -np "$ranks" $MPS_MPIRUN_OPTIONS mpsOvertoppingFoam -parallel -case . \
-        > log.mpsOvertoppingFoam 2>&1
+    runOnRanks "$ranks" > log.mpsOvertoppingFoam 2>&1
 else
     mpsOvertoppingFoam -case . > log.mpsOvertoppingFoam 2>&1
 fi

@@ -20,10 +20,8 @@ fail() { echo "FAIL: $*"; exit 1; }
 grep -q '\[0.4, 0\]\]' system/particleDict || fail "could not open the tank"
 mpsParticleGen -case . > log.mpsParticleGen 2>&1 || fail "mpsParticleGen failed"
 if [ -n "$ranks" ]; then
-    sed -i "s/^numberOfSubdomains:.*/numberOfSubdomains: $ranks/" system/decomposeParDict
-    # shellcheck disable=SC2086
-    OMP_NUM_THREADS=1 timeout 600 mpirun -np "$ranks" $MPS_MPIRUN_OPTIONS mpsOvertoppingFoam -parallel -case . \
-        > log.mpsOvertoppingFoam 2>&1 || fail "the run stopped (exit $?): $(grep -A1 FATAL log.mpsOvertoppingFoam)"
+    runOnRanks "$ranks" > log.mpsOvertoppingFoam 2>&1 \
+        || fail "the run stopped (exit $?): $(grep -A1 FATAL log.mpsOvertoppingFoam)"
 else
     mpsOvertoppingFoam -case . > log.mpsOvertoppingFoam 2>&1 || fail "the run stopped (exit $?): $(grep -A1 FATAL log.mpsOvertoppingFoam)"
 fi

@@ -25,9 +25,7 @@ for ranks in 1 3; do
     if [ "$ranks" = 1 ]; then
         mpsOvertoppingFoam -case . > log.mpsOvertoppingFoam 2>&1
     else
-        sed -i "s/^numberOfSubdomains:.*/numberOfSubdomains: $ranks/" system/decomposeParDict
-        # shellcheck disable=SC2086
-        timeout 600 mpirun -np "$ranks" $MPS_MPIRUN_OPTIONS mpsOvertoppingFoam -parallel -case . > log.mpsOvertoppingFoam 2>&1
+        runOnRanks "$ranks" > log.mpsOvertoppingFoam 2>&1
     fi
     grep -q "Starting from time $stopTime " log.mpsOvertoppingFoam || { echo "restart on $ranks did not start from $stopTime" >&2; exit 1; }
     file=particles.pvtp; [ "$ranks" = 1 ] && file=particles.vtp

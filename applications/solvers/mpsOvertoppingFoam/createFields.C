@@ -180,22 +180,13 @@ void mpsSolver::checkDistributable() const
         throw inputError(file + ": " + what + " is not available in a run over several ranks (-parallel) yet; run "
                          + "the case without -parallel and mpirun");
     };
-    const dictionary schemes = dictionary::read(caseDir_, "system/mpsSchemes");
-    auto typeOf = [&](const std::string& key, const std::string& defaultType)
-    {
-        const dictionary d = schemes.subDictOrEmpty(key);
-        return d.getOrDefault<std::string>("type", defaultType);
-    };
-    if (const std::string t = typeOf("laplacian", "standard"); t != "standard")
-        refuse("system/mpsSchemes", "laplacian type " + t);
-    if (const std::string t = typeOf("gradient", "minimumPressure"); t != "minimumPressure" && t != "plain")
-        refuse("system/mpsSchemes", "gradient type " + t);
-    if (regularisation_)
-        if (const std::string t = typeOf("regularisation", "collision"); t != "collision")
-            refuse("system/mpsSchemes", "regularisation type " + t);
+    if (!laplacian_->distributed()) refuse("system/mpsSchemes", "the " + laplacian_->description() + " Laplacian");
+    if (regularisation_ && !regularisation_->distributed())
+        refuse("system/mpsSchemes", "the regularisation " + regularisation_->description());
     if (velocityFilter_) refuse("system/mpsSchemes", "the velocity filter (velocityFilter)");
     if (freeSurface_->hasOwnLayer())
-        refuse("system/mpsSchemes", "the surface layer of freeSurface type " + typeOf("freeSurface", "numberDensity"));
+        refuse("system/mpsSchemes",
+               "the surface layer of the free-surface criterion (" + freeSurface_->description() + ")");
     if (spray_) refuse("system/mpsSchemes", "the spray criterion (freeSurface.spray)");
     if (surfaceTension_) refuse("constant/transportProperties", "surface tension");
     if (const std::string what = projection_->notDistributable(); !what.empty()) refuse("system/mpsSchemes", what);

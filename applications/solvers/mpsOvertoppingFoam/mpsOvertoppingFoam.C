@@ -159,14 +159,12 @@ int mpsSolver::run()
                 coMax = std::max(coMax, co);
                 ++nFluid;
             }
-            if (parallel_)
-            {
-                std::vector<double> sums{coSum, double(nFluid)};
-                comm().sum(sums);
-                coSum = sums[0];
-                nFluid = std::size_t(sums[1]);
-                coMax = comm().max(coMax);
-            }
+            // Over the ranks (nothing to do on one)
+            std::vector<double> sums{coSum, double(nFluid)};
+            comm().sum(sums);
+            coSum = sums[0];
+            nFluid = std::size_t(sums[1]);
+            coMax = comm().max(coMax);
             time_ += deltaT_;
             ++index_;
             std::cout << "Courant Number mean: " << (nFluid ? coSum / nFluid : 0.0) << " max: " << coMax << "\n"

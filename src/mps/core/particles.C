@@ -75,25 +75,60 @@ void particles::pack(const std::vector<std::int32_t>& which, parallel::byteBuffe
     fields.pack(which, out);
 }
 
-void particles::unpack(parallel::unpacker& in, std::size_t first, std::size_t count)
+namespace
+{
+
+//- The header pack wrote: the number of particles, checked against the fields this side has
+std::size_t readHeader(parallel::unpacker& in, const fieldRegistry& fields)
 {
     const auto packed = in.read<std::uint32_t>();
     const auto fieldCount = in.read<std::uint32_t>();
-    if (packed != count || fieldCount != fields.fieldCount())
+    if (fieldCount != fields.fieldCount())
     {
-        throw std::logic_error("particles::unpack: " + std::to_string(packed) + " particles of "
-                               + std::to_string(fieldCount) + " registered fields sent, " + std::to_string(count)
-                               + " of " + std::to_string(fields.fieldCount()) + " expected");
+        throw std::logic_error("particles::unpack: particles of " + std::to_string(fieldCount)
+                               + " registered fields sent, " + std::to_string(fields.fieldCount()) + " expected");
     }
-    unpackValues(in, position, first, count);
-    unpackValues(in, velocity, first, count);
-    unpackValues(in, pressure, first, count);
-    unpackValues(in, numberDensity, first, count);
-    unpackValues(in, type, first, count);
-    unpackValues(in, freeSurface, first, count);
-    unpackValues(in, id, first, count);
-    unpackValues(in, region, first, count);
-    fields.unpack(in, first, count);
+    return packed;
+}
+
+} // namespace
+
+namespace
+{
+
+//- The values pack wrote after its header, over the particles [first, first + count)
+void unpackFields(particles& p, parallel::unpacker& in, std::size_t first, std::size_t count)
+{
+    unpackValues(in, p.position, first, count);
+    unpackValues(in, p.velocity, first, count);
+    unpackValues(in, p.pressure, first, count);
+    unpackValues(in, p.numberDensity, first, count);
+    unpackValues(in, p.type, first, count);
+    unpackValues(in, p.freeSurface, first, count);
+    unpackValues(in, p.id, first, count);
+    unpackValues(in, p.region, first, count);
+    p.fields.unpack(in, first, count);
+}
+
+} // namespace
+
+void particles::unpack(parallel::unpacker& in, std::size_t first, std::size_t count)
+{
+    if (const std::size_t packed = readHeader(in, fields); packed != count)
+    {
+        throw std::logic_error("particles::unpack: " + std::to_string(packed) + " particles sent, "
+                               + std::to_string(count) + " expected");
+    }
+    unpackFields(*this, in, first, count);
+}
+
+std::size_t particles::unpackAppend(parallel::unpacker& in)
+{
+    const std::size_t count = readHeader(in, fields);
+    const std::size_t first = size();
+    resize(first + count);
+    unpackFields(*this, in, first, count);
+    return count;
 }
 
 std::size_t particles::packedBytes(std::size_t count) const

@@ -84,6 +84,8 @@ struct particles
     //- What pack wrote for `count` particles, over the particles [first, first + count) (the
     //  particles must be there: resize first to append)
     void unpack(parallel::unpacker& in, std::size_t first, std::size_t count);
+    //- What pack wrote, appended; returns how many particles it held
+    std::size_t unpackAppend(parallel::unpacker& in);
     //- The bytes pack() writes for `count` particles
     std::size_t packedBytes(std::size_t count) const;
 };

@@ -34,13 +34,12 @@ void particleDistribution::dropHalo(particles& p)
 namespace
 {
 
-//- The particles `which` of p, with their count in front
+//- The particles `which` of p (nothing for none)
 byteBuffer packParticles(const particles& p, const std::vector<std::int32_t>& which)
 {
     byteBuffer out;
     if (which.empty()) return out;
-    out.reserve(sizeof(std::uint64_t) + p.packedBytes(which.size()));
-    pack(out, static_cast<std::uint64_t>(which.size()));
+    out.reserve(p.packedBytes(which.size()));
     p.pack(which, out);
     return out;
 }
@@ -50,11 +49,7 @@ std::size_t appendParticles(particles& p, const byteBuffer& in)
 {
     if (in.empty()) return 0;
     unpacker reader(in);
-    const auto count = static_cast<std::size_t>(reader.read<std::uint64_t>());
-    const std::size_t first = p.size();
-    p.resize(first + count);
-    p.unpack(reader, first, count);
-    return count;
+    return p.unpackAppend(reader);
 }
 
 } // namespace
@@ -144,24 +139,9 @@ void particleDistribution::updateHalo(particles& p) const
     if (!comm_.parallel()) return;
     if (p.size() != owned_ + haloSize_ || p.halo != haloSize_)
         throw std::logic_error("particleDistribution::updateHalo: the particles are not in the layout of the halo");
-    std::vector<byteBuffer> out(comm_.size());
-    std::vector<std::int64_t> inSize(comm_.size(), 0);
-    for (int r = 0; r < comm_.size(); ++r)
-    {
-        if (!sendTo_[r].empty())
-        {
-            out[r].reserve(p.packedBytes(sendTo_[r].size()));
-            p.pack(sendTo_[r], out[r]);
-        }
-        if (receiveCount_[r]) inSize[r] = static_cast<std::int64_t>(p.packedBytes(receiveCount_[r]));
-    }
-    const std::vector<byteBuffer> in = comm_.exchange(out, inSize);
-    for (int r = 0; r < comm_.size(); ++r)
-    {
-        if (receiveCount_[r] == 0) continue;
-        unpacker reader(in[r]);
-        p.unpack(reader, receiveFirst_[r], receiveCount_[r]);
-    }
+    sendToCopies([&](const std::vector<std::int32_t>& which, byteBuffer& out) { p.pack(which, out); },
+                 [&](std::size_t count) { return p.packedBytes(count); },
+                 [&](unpacker& in, std::size_t first, std::size_t count) { p.unpack(in, first, count); });
 }
 
 std::vector<int> particleDistribution::haloNeighbours() const

@@ -77,6 +77,12 @@ public:
     std::int64_t totalOwned() const { return comm_.sum(static_cast<std::int64_t>(owned_)); }
 
 private:
+    //- The owners' values to the copies over the lists buildHalo made: pack(which, out) appends
+    //  the values of the particles `which`, bytes(n) is what n of them take, unpack(in, first, n)
+    //  reads n of them over [first, first + n)
+    template <class Pack, class Bytes, class Unpack>
+    void sendToCopies(Pack&& pack, Bytes&& bytes, Unpack&& unpack) const;
+
     communicator comm_;
     domainDecomposition decomposition_;
     std::size_t owned_ = 0;
@@ -88,26 +94,37 @@ private:
     std::vector<std::size_t> receiveCount_;
 };
 
-template <class T> void particleDistribution::updateHalo(std::vector<T>& values) const
+template <class Pack, class Bytes, class Unpack>
+void particleDistribution::sendToCopies(Pack&& pack, Bytes&& bytes, Unpack&& unpack) const
 {
-    if (!comm_.parallel()) return;
-    if (values.size() != owned_ + haloSize_)
-        throw std::logic_error("particleDistribution::updateHalo: an array not in the layout of the halo");
     std::vector<byteBuffer> out(comm_.size());
     std::vector<std::int64_t> inSize(comm_.size(), 0);
-    const std::size_t bytes = packedSize<T>();
     for (int r = 0; r < comm_.size(); ++r)
     {
-        packValues(values, sendTo_[r], out[r]);
-        inSize[r] = static_cast<std::int64_t>(receiveCount_[r] * bytes);
+        if (!sendTo_[r].empty())
+        {
+            out[r].reserve(bytes(sendTo_[r].size()));
+            pack(sendTo_[r], out[r]);
+        }
+        inSize[r] = static_cast<std::int64_t>(receiveCount_[r] ? bytes(receiveCount_[r]) : 0);
     }
     const std::vector<byteBuffer> in = comm_.exchange(out, inSize);
     for (int r = 0; r < comm_.size(); ++r)
     {
         if (receiveCount_[r] == 0) continue;
         unpacker reader(in[r]);
-        unpackValues(reader, values, receiveFirst_[r], receiveCount_[r]);
+        unpack(reader, receiveFirst_[r], receiveCount_[r]);
     }
+}
+
+template <class T> void particleDistribution::updateHalo(std::vector<T>& values) const
+{
+    if (!comm_.parallel()) return;
+    if (values.size() != owned_ + haloSize_)
+        throw std::logic_error("particleDistribution::updateHalo: an array not in the layout of the halo");
+    sendToCopies([&](const std::vector<std::int32_t>& which, byteBuffer& out) { packValues(values, which, out); },
+                 [](std::size_t count) { return count * packedSize<T>(); },
+                 [&](unpacker& in, std::size_t first, std::size_t count) { unpackValues(in, values, first, count); });
 }
 
 } // namespace mps::parallel

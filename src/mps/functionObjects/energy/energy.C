@@ -42,13 +42,11 @@ energy::figures energy::measure(const particles& p, scalar m, const vector& g, c
         f.kinetic += 0.5 * m * p.velocity[i].squaredNorm();
         f.potential -= m * g.dot(p.position[i]);
     }
-    if (comm.parallel())
-    {
-        std::vector<double> sums{f.kinetic, f.potential};
-        comm.sum(sums);
-        f.kinetic = sums[0];
-        f.potential = sums[1];
-    }
+    // Over the ranks (nothing to do on one)
+    std::vector<double> sums{f.kinetic, f.potential};
+    comm.sum(sums);
+    f.kinetic = sums[0];
+    f.potential = sums[1];
     return f;
 }
 

@@ -41,16 +41,14 @@ incompressibility::figures incompressibility::measure(const particles& p, scalar
         sumN += p.numberDensity[i];
         ++f.interior;
     }
-    if (comm.parallel())
-    {
-        std::vector<double> sums{sumError, sumN, double(fluid), double(f.interior)};
-        comm.sum(sums);
-        sumError = sums[0];
-        sumN = sums[1];
-        fluid = std::size_t(sums[2]);
-        f.interior = std::size_t(sums[3]);
-        f.maxError = comm.max(f.maxError);
-    }
+    // Over the ranks (nothing to do on one)
+    std::vector<double> sums{sumError, sumN, double(fluid), double(f.interior)};
+    comm.sum(sums);
+    sumError = sums[0];
+    sumN = sums[1];
+    fluid = std::size_t(sums[2]);
+    f.interior = std::size_t(sums[3]);
+    f.maxError = comm.max(f.maxError);
     if (f.interior > 0)
     {
         f.meanError = sumError / scalar(f.interior);

@@ -38,13 +38,11 @@ scalar pressureProbes::sample(const particles& p, const vector& x, scalar radius
         sumW += w;
         sumWp += w * p.pressure[i];
     }
-    if (comm.parallel())
-    {
-        std::vector<double> sums{sumW, sumWp};
-        comm.sum(sums);
-        sumW = sums[0];
-        sumWp = sums[1];
-    }
+    // Over the ranks (nothing to do on one)
+    std::vector<double> sums{sumW, sumWp};
+    comm.sum(sums);
+    sumW = sums[0];
+    sumWp = sums[1];
     return sumW > 0.0 ? sumWp / sumW : std::numeric_limits<scalar>::quiet_NaN();
 }
 

@@ -47,11 +47,9 @@ column columnAt(const particles& p, scalar x, scalar l0, const parallel::communi
         c.volume += l0 * l0 * (1.0 - d / halfWidth) / halfWidth;
         c.lowest = std::min(c.lowest, p.position[i].y());
     }
-    if (comm.parallel())
-    {
-        c.volume = comm.sum(c.volume);
-        c.lowest = comm.min(c.lowest);
-    }
+    // Over the ranks (nothing to do on one)
+    c.volume = comm.sum(c.volume);
+    c.lowest = comm.min(c.lowest);
     return c;
 }
 

@@ -138,6 +138,7 @@ poissonSystem projection::solve(particles& p, const neighbourList& list, scalar 
 std::string projection::notDistributable() const
 {
     if (reportDefect_) return "pressurePoisson.defectCorrections";
+    if (!gradient_->distributed()) return "the pressure gradient of `gradient.type`";
     if (source_->usesVelocity()) return "a PPE source that sees the velocity (pressurePoisson.source)";
     return {};
 }

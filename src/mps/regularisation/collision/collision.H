@@ -41,6 +41,7 @@ public:
     scalar reach() const override { return distance_; }
 
     std::string description() const override;
+    bool distributed() const override { return true; }
 
 private:
     //- Collision distance [m]

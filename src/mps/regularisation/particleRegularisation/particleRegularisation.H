@@ -66,6 +66,8 @@ public:
     virtual scalar reach() const = 0;
 
     virtual std::string description() const = 0;
+    //- Written and tested for a run over several MPI ranks (doc/developerGuide.md)
+    virtual bool distributed() const { return false; }
 };
 
 } // namespace mps

@@ -68,6 +68,8 @@ public:
     virtual scalar radius() const = 0;
 
     virtual std::string description() const = 0;
+    //- Written and tested for a run over several MPI ranks (doc/developerGuide.md)
+    virtual bool distributed() const { return false; }
 };
 
 //- The loops of a Laplacian with a_ij = c w(r_ij): Model provides `scalar weight(scalar r) const`

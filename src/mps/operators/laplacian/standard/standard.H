@@ -33,6 +33,7 @@ public:
     scalar coefficient() const { return coefficient_; }
     scalar radius() const override { return radius_; }
     std::string description() const override { return "standard"; }
+    bool distributed() const override { return true; }
 
 private:
     scalar radius_;

@@ -54,6 +54,9 @@ public:
     //- Radius of the gradient [m]: the list handed to apply() must reach it
     scalar radius() const { return radius_; }
 
+    //- Written and tested for a run over several MPI ranks (doc/developerGuide.md)
+    virtual bool distributed() const { return false; }
+
 protected:
     //- (D/n0) sum_j q_ij r_ij w_ij / r_ij^2 over the non-dummy neighbours within the radius, into
     //  result; pairTerm(i) gives, once per particle, the callable q(j) of its pairs
