@@ -127,14 +127,32 @@ regression_test(parallelRestart ${scripts}/parallelRestart.sh ${tutorials}/damBr
   $<TARGET_FILE:compareStates> 0.05 0.1 1e-6)
 regression_test(parallelBlowUp ${scripts}/blowUp.sh ${tutorials}/hydrostatic ${runs}/parallelBlowUp 2)
 regression_test(parallelLeaving ${scripts}/leaving.sh ${tutorials}/damBreak ${runs}/parallelLeaving 2)
-regression_test(parallelErrors ${scripts}/parallelErrors.sh ${tutorials}/damBreak ${tutorials}/waveFlume
-  ${runs}/parallelErrors)
+regression_test(parallelErrors ${scripts}/parallelErrors.sh ${tutorials}/damBreak ${runs}/parallelErrors)
 # The function objects that reduce over the ranks (wave gauges, pressure probes, energy,
 # incompressibility) write the serial run's rows, on 2 ranks, to 1e-6.
 regression_test(parallelFunctionObjects ${scripts}/parallelFunctionObjects.sh ${tutorials}/hydrostatic
   ${runs}/parallelFunctionObjects 2 1e-6)
+# The models of the breakwater and of the wave flume over 2 ranks, and over 4 a dam break with the
+# models whose stencils read values computed at neighbours (test/cases/parallelSplash): particle by
+# particle with every output field, and every function-object log, within 1e-6 of the serial run
+# (parallelCase.sh; doc/parallel.md).
+set(breakwaterTimes endTime 0.3 writeInterval 0.1)
+regression_test(parallelBreakwater.standard ${scripts}/parallelCase.sh ${tutorials}/verticalBreakwater
+  ${runs}/parallelBreakwaterStandard 2 $<TARGET_FILE:compareStates> 1e-6 ${breakwaterTimes})
+regression_test(parallelBreakwater.surfaceTension ${scripts}/parallelCase.sh ${tutorials}/verticalBreakwater
+  ${runs}/parallelBreakwaterSurfaceTension 2 $<TARGET_FILE:compareStates> 1e-6 variant surfaceTension
+  ${breakwaterTimes})
+regression_test(parallelWaveFlume ${scripts}/parallelCase.sh ${tutorials}/waveFlume ${runs}/parallelWaveFlume 2
+  $<TARGET_FILE:compareStates> 1e-6 endTime 0.1 writeInterval 0.05)
+regression_test(parallelActiveAbsorption ${scripts}/parallelCase.sh
+  ${CMAKE_CURRENT_SOURCE_DIR}/cases/absorbingPaddleRestart ${runs}/parallelActiveAbsorption 2
+  $<TARGET_FILE:compareStates> 1e-6 endTime 0.2 writeInterval 0.1)
+regression_test(parallelSplash ${scripts}/parallelCase.sh ${CMAKE_CURRENT_SOURCE_DIR}/cases/parallelSplash
+  ${runs}/parallelSplash 4 $<TARGET_FILE:compareStates> 1e-6)
 set_tests_properties(regression.parallelRestart regression.parallelBlowUp regression.parallelLeaving
-  regression.parallelErrors regression.parallelFunctionObjects PROPERTIES PROCESSORS 2 LABELS "regression;mpi")
+  regression.parallelErrors regression.parallelFunctionObjects regression.parallelBreakwater.standard
+  regression.parallelBreakwater.surfaceTension regression.parallelWaveFlume regression.parallelActiveAbsorption
+  regression.parallelSplash PROPERTIES PROCESSORS 2 LABELS "regression;mpi")
 
 regression_test(restart ${scripts}/restart.sh ${tutorials}/damBreak ${runs}/restart $<TARGET_FILE:compareStates> 0.05 0.1
   mpsSolution.maxSteps 0)

@@ -1,10 +1,13 @@
 // Compares two particle files particle by particle (matched by id): positions, velocities and
-// pressures. Used to check that a stopped and restarted run ends where an uninterrupted one does.
+// pressures. Used to check that a stopped and restarted run ends where an uninterrupted one does,
+// and that a run over several MPI ranks is the serial one.
 //
-//     compareStates A.vtp B.vtp [tolerance=1e-12]
+//     compareStates A.vtp|A.pvtp B.vtp|B.pvtp [tolerance=1e-12] [-fields]
 //
 // The tolerance is relative: position differences are divided by l0, velocities by the largest
-// speed, pressures by the largest pressure. Exits 1 when any difference exceeds it.
+// speed, pressures by the largest pressure. With -fields also the free-surface flags and every
+// other field of A: a flag (spray, surfaceLayer) must be the same on every particle, a value is
+// held to the tolerance relative to its largest magnitude. Exits 1 when any difference exceeds it.
 #include "io/particleFile.H"
 
 #include <algorithm>
@@ -19,10 +22,11 @@ try
 {
     if (argc < 3)
     {
-        std::cerr << "Usage: compareStates A.vtp B.vtp [tolerance=1e-12]\n";
+        std::cerr << "Usage: compareStates A.vtp B.vtp [tolerance=1e-12] [-fields]\n";
         return 2;
     }
     const double tolerance = argc > 3 ? std::stod(argv[3]) : 1e-12;
+    const bool fields = argc > 4 && std::string(argv[4]) == "-fields";
     particleFileInfo infoA, infoB;
     const particles a = readParticleFile(argv[1], infoA);
     const particles b = readParticleFile(argv[2], infoB);
@@ -56,7 +60,55 @@ try
     }
     std::cout << a.size() << " particles; largest relative differences: position " << dx << ", velocity " << du
               << ", pressure " << dp << " (tolerance " << tolerance << ")\n";
-    return std::max({dx, du, dp}) <= tolerance ? 0 : 1;
+    bool same = std::max({dx, du, dp}) <= tolerance;
+    if (fields)
+    {
+        // The flags: particles that differ. The values: the largest difference over the largest magnitude.
+        auto flags =
+            [&](const std::string& name, const std::vector<std::uint8_t>& fa, const std::vector<std::uint8_t>& fb)
+        {
+            std::size_t differ = 0, set = 0;
+            for (std::size_t i = 0; i < a.size(); ++i)
+            {
+                differ += fa[i] != fb[indexOf.at(a.id[i])];
+                set += fa[i] != 0;
+            }
+            std::cout << "  " << name << ": " << set << " set, " << differ << " differ\n";
+            same = same && differ == 0;
+        };
+        auto values = [&](const std::string& name, const auto& fa, const auto& fb, auto&& magnitude)
+        {
+            double scale = 0.0, largest = 0.0;
+            for (std::size_t i = 0; i < a.size(); ++i) scale = std::max(scale, magnitude(fa[i]));
+            for (std::size_t i = 0; i < a.size(); ++i)
+                largest = std::max(largest, magnitude(fa[i] - fb[indexOf.at(a.id[i])]) / std::max(scale, 1e-300));
+            std::cout << "  " << name << ": largest relative difference " << largest << "\n";
+            same = same && largest <= tolerance;
+        };
+        flags("freeSurface", a.freeSurface, b.freeSurface);
+        for (const std::string& name : a.fields.writtenNames())
+        {
+            if (const auto* fa = a.fields.find<std::uint8_t>(name))
+            {
+                const auto* fb = b.fields.find<std::uint8_t>(name);
+                if (!fb) throw std::runtime_error(std::string(argv[2]) + ": no field " + name);
+                flags(name, *fa, *fb);
+            }
+            else if (const auto* fa = a.fields.find<scalar>(name))
+            {
+                const auto* fb = b.fields.find<scalar>(name);
+                if (!fb) throw std::runtime_error(std::string(argv[2]) + ": no field " + name);
+                values(name, *fa, *fb, [](scalar x) { return std::abs(x); });
+            }
+            else if (const auto* fa = a.fields.find<vector>(name))
+            {
+                const auto* fb = b.fields.find<vector>(name);
+                if (!fb) throw std::runtime_error(std::string(argv[2]) + ": no field " + name);
+                values(name, *fa, *fb, [](const vector& x) { return x.norm(); });
+            }
+        }
+    }
+    return same ? 0 : 1;
 }
 catch (const std::exception& e)
 {

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # What goes wrong in a run over several MPI ranks stops every rank with one clear message, not a
 # hang (each run has 120 s):
-#     parallelErrors.sh DAMBREAK_DIR WAVEFLUME_DIR WORK_DIR
+#     parallelErrors.sh DAMBREAK_DIR WORK_DIR
 set -uo pipefail
-damBreak=$1; waveFlume=$2; work=$3
+damBreak=$1; work=$2
 . "${MPS_PROJECT_DIR:?}/etc/bashrc"
 . "$(dirname "$0")/mpiEnvironment.sh"
 export OMP_NUM_THREADS=1
@@ -22,7 +22,7 @@ expect()
     echo "ok: $name: $(grep -E "$pattern" "log.$name")"
 }
 rm -rf "$work"; mkdir -p "$work"
-cp -r "$damBreak" "$work/damBreak"; cp -r "$waveFlume" "$work/waveFlume"
+cp -r "$damBreak" "$work/damBreak"
 cd "$work/damBreak" && ./Allclean && mpsParticleGen -case . > log.mpsParticleGen 2>&1 || fail "mpsParticleGen"
 expect withoutParallel 1 "started on 2 MPI ranks without -parallel" -np 2 mpsOvertoppingFoam -case .
 expect wrongSubdomains 1 "system/decomposeParDict:[0-9]+:[0-9]+: keyword 'numberOfSubdomains': 2 sub-domains, but the run has 3" \
@@ -31,7 +31,7 @@ sed -i 's/^method: rcb.*/method: metis/' system/decomposeParDict
 expect unknownMethod 1 "system/decomposeParDict:[0-9]+:[0-9]+: .*method" -np 2 mpsOvertoppingFoam -parallel -case .
 rm system/decomposeParDict
 expect noDecomposeParDict 1 "system/decomposeParDict: not found" -np 2 mpsOvertoppingFoam -parallel -case .
-cd "$work/waveFlume" && ./Allclean && mpsParticleGen -case . > log.mpsParticleGen 2>&1 || fail "mpsParticleGen"
 printf 'numberOfSubdomains: 2\nmethod: rcb\n' > system/decomposeParDict
-expect notDistributedYet 1 "is not available in a run over several ranks \(-parallel\) yet" \
+printf 'functions:\n  energy:\n    type: energy\n    byClass: true\n' >> system/controlDict
+expect notDistributedYet 1 "function object 'energy'.* is not available in a run over several ranks \(-parallel\) yet" \
     -np 2 mpsOvertoppingFoam -parallel -case .

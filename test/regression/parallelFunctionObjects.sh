@@ -31,25 +31,7 @@ make "$work/serial"; make "$work/parallel"
 (cd "$work/serial" && ./Allrun)
 (cd "$work/parallel" && ./Allrun-parallel)
 for f in gauges/0/surfaceHeight.dat probes/0/p.dat energy/0/energy.dat incompressibility/0/incompressibility.dat; do
-    /usr/bin/python3 - "$work/serial/postProcessing/$f" "$work/parallel/postProcessing/$f" "$tolerance" <<'END'
-import math, sys
-def rows(path):
-    return [[float(v) for v in line.split()] for line in open(path) if line.strip() and not line.startswith('#')]
-a, b, tolerance = rows(sys.argv[1]), rows(sys.argv[2]), float(sys.argv[3])
-name = '/'.join(sys.argv[1].split('/')[-3:])
-if len(a) != len(b) or not a:
-    sys.exit(f"FAIL {name}: {len(a)} rows serial, {len(b)} parallel")
-worst = 0.0
-for column in range(len(a[0])):
-    scale = max(abs(r[column]) for r in a if not math.isnan(r[column])) or 1.0
-    for ra, rb in zip(a, b):
-        if math.isnan(ra[column]) != math.isnan(rb[column]):
-            sys.exit(f"FAIL {name}: NaN in one run only at time {ra[0]}")
-        if not math.isnan(ra[column]):
-            worst = max(worst, abs(ra[column] - rb[column]) / scale)
-print(f"{name}: {len(a)} rows, largest relative difference {worst:.3g} (tolerance {tolerance})")
-if worst > tolerance:
-    sys.exit(f"FAIL {name}")
-END
+    /usr/bin/python3 "$(dirname "$0")/compareLogs.py" "$work/serial/postProcessing/$f" "$work/parallel/postProcessing/$f" \
+        "$tolerance"
 done
 echo "PASS (parallelFunctionObjects)"

@@ -91,12 +91,7 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir, bool parallel) : case
     search.checkUnknownKeys();
     schemes.checkUnknownKeys();
 
-    // Waves: only in cases that have constant/waveProperties. Not yet over several ranks: refused
-    // before the wave maker measures anything (it would see every rank's particles alike, but
-    // write its logs from every rank).
-    if (parallel_ && std::filesystem::exists(caseDir_ / "constant/waveProperties"))
-        throw inputError("constant/waveProperties: a wave maker or absorption is not available in a run over several "
-                         "ranks (-parallel) yet; run the case without -parallel and mpirun");
+    // Waves: only in cases that have constant/waveProperties.
     if (std::filesystem::exists(caseDir_ / "constant/waveProperties"))
     {
         const dictionary waves = dictionary::read(caseDir_, "constant/waveProperties");
@@ -104,10 +99,12 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir, bool parallel) : case
         absorption_ = absorption::New(waves);
         waves.checkUnknownKeys();
         if (waveMaker_) waveMaker_->move(particles_, time_);
-        if (activeAbsorption* a = paddleAbsorber())
-            a->openLog(caseDir_ / "postProcessing/waveMaker" / start->name / "absorption.dat");
+        // Rank 0 writes the wave maker's files
+        activeAbsorption* absorber = paddleAbsorber();
+        if (absorber && comm().master())
+            absorber->openLog(caseDir_ / "postProcessing/waveMaker" / start->name / "absorption.dat");
         // An irregular sea's components, for mpsWaveAnalysis to draw the target spectrum
-        if (waveMaker_ && waveMaker_->sea())
+        if (waveMaker_ && waveMaker_->sea() && comm().master())
             waveMaker_->sea()->writeComponents(caseDir_ / "postProcessing/waveMaker/targetSpectrum.dat");
     }
 
@@ -138,6 +135,9 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir, bool parallel) : case
     {
         checkDistributable();
         projection_->setDistribution(&distribution_);
+        if (regularisation_) regularisation_->setDistribution(&distribution_);
+        if (surfaceTension_) surfaceTension_->setDistribution(&distribution_);
+        if (waveMaker_) waveMaker_->setCommunicator(comm());
         // Every rank has read all the particles (of one file, or of the pieces of a parallel run on
         // any number of ranks) and built the models from them alike; now each keeps a block of
         // them by index, and the first step's lists partition them by space (Zoltan2) and send
@@ -183,16 +183,11 @@ void mpsSolver::checkDistributable() const
     if (!laplacian_->distributed()) refuse("system/mpsSchemes", "the " + laplacian_->description() + " Laplacian");
     if (regularisation_ && !regularisation_->distributed())
         refuse("system/mpsSchemes", "the regularisation " + regularisation_->description());
-    if (velocityFilter_) refuse("system/mpsSchemes", "the velocity filter (velocityFilter)");
-    if (freeSurface_->hasOwnLayer())
-        refuse("system/mpsSchemes",
-               "the surface layer of the free-surface criterion (" + freeSurface_->description() + ")");
-    if (spray_) refuse("system/mpsSchemes", "the spray criterion (freeSurface.spray)");
-    if (surfaceTension_) refuse("constant/transportProperties", "surface tension");
+    if (velocityFilter_ && !velocityFilter_->distributed())
+        refuse("system/mpsSchemes", "the velocity filter " + velocityFilter_->description());
     if (const std::string what = projection_->notDistributable(); !what.empty()) refuse("system/mpsSchemes", what);
-    if (waveMaker_ || absorption_) refuse("constant/waveProperties", "a wave maker or absorption");
     for (const auto& f : functionObjects_)
         if (!f->distributed())
-            refuse("system/controlDict", "the function object '" + f->name()
-                                             + "' (overtopping, and energy with byClass, keep a history a particle)");
+            refuse("system/controlDict",
+                   "the function object '" + f->name() + "' (energy with byClass keeps a history a particle)");
 }

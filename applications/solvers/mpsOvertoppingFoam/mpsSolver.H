@@ -97,6 +97,9 @@ private:
     bool neighboursOutdated() const;
     //- Distance the neighbour list must reach for every model in use [m], without the skin
     mps::scalar listRadius() const;
+    //- Distance from a sub-domain the halo holds copies within [m], without the skin: the list
+    //  radius, or the output classification's reach where that is longer
+    mps::scalar haloWidth() const;
     void surfaceTensionForce();
     void markOutputLayers();
     void predictor();

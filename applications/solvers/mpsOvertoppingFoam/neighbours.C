@@ -17,6 +17,15 @@ scalar mpsSolver::listRadius() const
     return radius;
 }
 
+scalar mpsSolver::haloWidth() const
+{
+    // The output classification builds its own list, which may reach further than the step's
+    scalar width = listRadius();
+    if (spray_) width = std::max(width, spray_->reach());
+    if (freeSurface_->hasOwnLayer()) width = std::max(width, freeSurface_->layerReach());
+    return width;
+}
+
 void mpsSolver::balance()
 {
     const std::int64_t mine = static_cast<std::int64_t>(particles_.owned());
@@ -57,7 +66,7 @@ void mpsSolver::updateNeighbours(bool reorder, bool migrate)
     if (parallel_)
     {
         phaseTimers::scope haloTimer(timers_, phaseTimers::migration);
-        distribution_.buildHalo(particles_, radius);
+        distribution_.buildHalo(particles_, haloWidth() + skin_);
     }
     const scalar nearRadius =
         std::max({disc_.reNumberDensity, disc_.reGradient, regularisation_ ? regularisation_->reach() : 0.0}) + skin_;

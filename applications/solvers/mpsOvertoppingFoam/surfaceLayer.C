@@ -10,6 +10,8 @@ void mpsSolver::surfaceTensionForce()
     // auxiliaryCell8 criterion selects it.
     operators::numberDensity(particles_, nearList(), disc_.reNumberDensity, particles_.numberDensity);
     freeSurface_->markFreeSurface(particles_, disc_.numberDensity.n0, list_);
+    // A halo copy's flag is its owner's: the regularisation reads the neighbours' flags
+    distribution_.updateHalo(particles_.freeSurface);
     auto& layer = particles_.fields.get<std::uint8_t>(freeSurface::freeSurfaceCriterion::layerField);
     freeSurface_->markSurfaceLayer(particles_, list_, layer);
     surfaceTension_->computeCurvature(particles_, list_, layer, tensionCarriers_);

@@ -1,6 +1,7 @@
 #include "functionObjects/overtopping/overtopping.H"
 
 #include "io/dictionary.H"
+#include "parallel/byteBuffer.H"
 
 #include <sstream>
 #include <yaml-cpp/yaml.h>
@@ -42,19 +43,46 @@ void overtopping::reserve(std::int64_t id)
 
 void overtopping::update(const particles& p, scalar, scalar)
 {
-    for (std::size_t i = 0; i < p.size(); ++i)
+    // Each rank follows the particles it owns. Over several ranks every rank then applies every
+    // rank's changes, so that each holds the flags of every id, and a particle that moves to
+    // another rank keeps its history there; a change is id * 4 + 2 (landward now) + 1 (counted now).
+    std::vector<std::int64_t> changes;
+    for (std::size_t i = 0; i < p.owned(); ++i)
     {
         if (p.type[i] != particleType::fluid) continue;
         const std::int64_t id = p.id[i];
         reserve(id);
         const bool now = landward(p.position[i]);
         // The first call only records where everything is: water already landward is not overtopping.
-        if (started_ && now && !wasLandward_[id] && !isCounted_[id] && p.position[i].y() > crest_.y())
+        const bool counts = started_ && now && !wasLandward_[id] && !isCounted_[id] && p.position[i].y() > crest_.y();
+        if (counts || now != bool(wasLandward_[id])) changes.push_back(id * 4 + (now ? 2 : 0) + (counts ? 1 : 0));
+    }
+    auto apply = [&](const std::vector<std::int64_t>& all)
+    {
+        for (const std::int64_t change : all)
         {
-            isCounted_[id] = 1;
-            ++counted_;
+            const std::int64_t id = change / 4;
+            reserve(id);
+            wasLandward_[id] = (change & 2) != 0;
+            if (change & 1)
+            {
+                isCounted_[id] = 1;
+                ++counted_;
+            }
         }
-        wasLandward_[id] = now;
+    };
+    if (!comm().parallel())
+        apply(changes);
+    else
+    {
+        parallel::byteBuffer mine;
+        parallel::pack(mine, changes.data(), changes.size());
+        for (const parallel::byteBuffer& theirs : comm().allGather(mine))
+        {
+            std::vector<std::int64_t> their(theirs.size() / sizeof(std::int64_t));
+            parallel::unpacker(theirs).read(their.data(), their.size());
+            apply(their);
+        }
     }
     started_ = true;
 }

@@ -37,6 +37,7 @@ public:
     overtopping(const vector& crest, int landwardSign, scalar l0);
 
     std::string state() const override;
+    bool distributed() const override { return true; }
     void restoreState(const dictionary& d) override;
 
     //- Cumulative volume per unit width [m^2] and number of particles counted

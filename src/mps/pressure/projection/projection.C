@@ -139,7 +139,6 @@ std::string projection::notDistributable() const
 {
     if (reportDefect_) return "pressurePoisson.defectCorrections";
     if (!gradient_->distributed()) return "the pressure gradient of `gradient.type`";
-    if (source_->usesVelocity()) return "a PPE source that sees the velocity (pressurePoisson.source)";
     return {};
 }
 

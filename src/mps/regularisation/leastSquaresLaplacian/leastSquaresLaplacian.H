@@ -70,6 +70,7 @@ public:
 
     scalar viscosity() const override { return viscosity_; }
     std::string description() const override;
+    bool distributed() const override { return true; }
 
 private:
     //- du_i / (dt nu_f) with the walls in the fit at the mirrored velocity

@@ -21,6 +21,7 @@ Description
 
 #include "core/particles.H"
 #include "io/runTimeSelectionTable.H"
+#include "parallel/haloExchanges.H"
 
 #include <memory>
 #include <string>
@@ -30,7 +31,7 @@ namespace mps
 
 class neighbourList;
 
-class particleRegularisation
+class particleRegularisation : public parallel::haloExchanges
 {
 public:
     static constexpr const char* familyName = "particle regularisation";

@@ -67,7 +67,9 @@ particleRegularisation::correction shifting::apply(particles& p, const neighbour
     const correction guarded = guard_ ? guard_->apply(p, list, dt, predicted) : correction{};
     // The surface of the last pressure step. Before the first one nothing is flagged, and a
     // shift then would pull the surface particles out of the water: no shift in that step.
-    if (std::none_of(p.freeSurface.begin(), p.freeSurface.end(), [](std::uint8_t f) { return f != 0; })) return guarded;
+    // (On any rank: over several, every rank shifts or none.)
+    const auto ownedFlags = p.freeSurface.begin() + std::ptrdiff_t(p.owned());
+    if (!anyRank(std::any_of(p.freeSurface.begin(), ownedFlags, [](std::uint8_t f) { return f != 0; }))) return guarded;
     // In one pass over the neighbours of every fluid particle:
     // - whether it is at or next to the free surface (the `surface` treatment is theirs; a dry
     //   wall particle is flagged too, but it is not the water's surface);
@@ -96,6 +98,8 @@ particleRegularisation::correction shifting::apply(particles& p, const neighbour
                         }
                         gradC[i] = factor * R;
                     });
+    // The surface normal reads gradC at neighbours: a halo copy's is its owner's
+    if (surface_ != surfaceTreatment::fixed) updateHalo(gradC);
     std::vector<vector> shift(p.size(), vector::Zero());
     forEachParticle(p.size(),
                     [&](std::size_t i)
@@ -153,8 +157,9 @@ particleRegularisation::correction shifting::apply(particles& p, const neighbour
     }
     // Without correctVelocity the shift moves positions only, and the kinetic energy changed is
     // the collisions'.
+    // The particles this rank owns; the halo copies take their owners' positions after it.
     correction result = guarded;
-    for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t i = 0; i < p.owned(); ++i)
     {
         if (shift[i].squaredNorm() == 0.0) continue;
         vector dr = shift[i];

@@ -91,6 +91,7 @@ public:
     scalar reach() const override { return radius_; }
 
     std::string description() const override;
+    bool distributed() const override { return true; }
 
 private:
     scalar l0_;

@@ -50,6 +50,8 @@ public:
     virtual scalar viscosity() const = 0;
 
     virtual std::string description() const = 0;
+    //- Written and tested for a run over several MPI ranks (doc/developerGuide.md)
+    virtual bool distributed() const { return false; }
 };
 
 } // namespace mps

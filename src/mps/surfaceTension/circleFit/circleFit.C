@@ -111,6 +111,9 @@ void circleFit::computeCurvature(particles& p, const neighbourList& list, const 
     // one fit and so sees curvature below the lattice's resolution.
     if (smoothingRadius_ > 0.0)
     {
+        // The average reads the neighbours' fits: a halo copy's are its owner's
+        updateHalo(curvature);
+        updateHalo(fitted);
         const std::vector<scalar> raw(curvature);
         forEachParticle(n,
                         [&](std::size_t i)

@@ -70,6 +70,8 @@ void nomura::computeCurvature(particles& p, const neighbourList& list, const std
                             c += isFluid(j) && (p.position[j] - p.position[i]).squaredNorm() <= re2;
                         count1[i] = c;
                     });
+    // n_st2 compares with the neighbours' own counts: a halo copy's is its owner's
+    updateHalo(count1);
 
     forEachParticle(n,
                     [&](std::size_t i)

@@ -33,6 +33,7 @@ Description
 
 #include "core/particles.H"
 #include "io/runTimeSelectionTable.H"
+#include "parallel/haloExchanges.H"
 
 #include <cstdint>
 #include <memory>
@@ -44,7 +45,7 @@ namespace mps
 
 class neighbourList;
 
-class surfaceTensionModel
+class surfaceTensionModel : public parallel::haloExchanges
 {
 public:
     //- What every model is built from besides its dictionary

@@ -60,12 +60,12 @@ void activeAbsorption::start(const particles& p, scalar faceX, scalar t)
     state_.stillLevel = y;
 }
 
-void activeAbsorption::advance(const particles& p, scalar faceX, scalar t)
+void activeAbsorption::advance(const particles& p, scalar faceX, scalar t, const parallel::communicator& comm)
 {
     // The first positioning, at the state's own time, changes nothing.
     if (!(t > state_.time)) return;
     const scalar dt = t - state_.time;
-    const scalar y = functionObjects::waveGauges::waterColumn(p, faceX + distance_, l0_);
+    const scalar y = functionObjects::waveGauges::waterColumn(p, faceX + distance_, l0_, comm);
     if (!(y > 0.0))
     {
         std::ostringstream s;

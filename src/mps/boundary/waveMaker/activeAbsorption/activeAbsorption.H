@@ -62,6 +62,7 @@ Description
 
 #include "boundary/waveMaker/paddleSignal/paddleSignal.H"
 #include "core/particles.H"
+#include "parallel/communicator.H"
 
 #include <filesystem>
 #include <fstream>
@@ -99,8 +100,9 @@ public:
     void start(const particles& p, scalar faceX, scalar t);
 
     //- The correction from the state's time to t, from the water p of the state's time (the face
-    //  at faceX): blowUp when the gauge finds no water
-    void advance(const particles& p, scalar faceX, scalar t);
+    //  at faceX), summed over the ranks of comm: blowUp when the gauge finds no water
+    void advance(const particles& p, scalar faceX, scalar t,
+                 const parallel::communicator& comm = parallel::communicator::self());
 
     scalar displacement() const { return state_.displacement; }
     scalar velocity() const { return state_.velocity; }

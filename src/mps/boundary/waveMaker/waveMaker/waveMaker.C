@@ -57,7 +57,7 @@ scalar waveMaker::faceX(const particles& p) const
     scalar face = -std::numeric_limits<scalar>::max();
     for (std::size_t i = 0; i < p.size(); ++i)
         if (p.region[i] == region_ && p.type[i] != particleType::fluid) face = std::max(face, p.position[i].x());
-    return face;
+    return comm_.max(face);
 }
 
 void waveMaker::setRestPositions(const particles& p, scalar t)
@@ -72,7 +72,7 @@ void waveMaker::setRestPositions(const particles& p, scalar t)
 
 void waveMaker::move(particles& p, scalar t)
 {
-    if (absorber_) absorber_->advance(p, faceX(p), t);
+    if (absorber_) absorber_->advance(p, faceX(p), t, comm_);
     for (std::size_t i = 0; i < p.size(); ++i)
     {
         if (p.region[i] != region_ || p.type[i] == particleType::fluid) continue;

@@ -26,6 +26,7 @@ Description
 #include "boundary/waveMaker/irregularSea/irregularSea.H"
 #include "core/particles.H"
 #include "io/runTimeSelectionTable.H"
+#include "parallel/communicator.H"
 
 #include <filesystem>
 #include <memory>
@@ -98,6 +99,11 @@ public:
     //- "paddle 'name', " and the model's own description
     std::string description() const;
 
+    //- The ranks the particles are distributed over from now on: the paddle's face and the
+    //  absorber's gauge are measured over all of them (until then, and in a serial run, this rank
+    //  holds every particle)
+    void setCommunicator(const parallel::communicator& comm) { comm_ = comm; }
+
 protected:
     //- The rest position of the paddle point that is at x at time t
     virtual vector restPosition(const vector& x, scalar t) const = 0;
@@ -118,6 +124,7 @@ private:
     std::string paddle_;
     std::int32_t region_;
     std::unordered_map<std::int64_t, vector> restPosition_;
+    parallel::communicator comm_ = parallel::communicator::self();
 };
 
 } // namespace mps

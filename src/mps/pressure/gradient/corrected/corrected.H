@@ -44,6 +44,7 @@ public:
 
     void apply(const particles& p, const neighbourList& list, const std::vector<scalar>& phi,
                std::vector<vector>& result) const override;
+    bool distributed() const override { return true; }
 
 private:
     //- Smallest eigenvalue of the moment matrix, over n0/D, that is still corrected [-]
