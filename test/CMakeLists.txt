@@ -149,10 +149,15 @@ regression_test(parallelActiveAbsorption ${scripts}/parallelCase.sh
   $<TARGET_FILE:compareStates> 1e-6 endTime 0.2 writeInterval 0.1)
 regression_test(parallelSplash ${scripts}/parallelCase.sh ${CMAKE_CURRENT_SOURCE_DIR}/cases/parallelSplash
   ${runs}/parallelSplash 4 $<TARGET_FILE:compareStates> 1e-6)
+# ... and without surface tension, whose list radius would have made the halo wide enough for
+# shifting's surface normal without the exchange (the surface layer then an output classification)
+regression_test(parallelSplash.noSurfaceTension ${scripts}/parallelCase.sh
+  ${CMAKE_CURRENT_SOURCE_DIR}/cases/parallelSplash ${runs}/parallelSplashNoSurfaceTension 4
+  $<TARGET_FILE:compareStates> 1e-6 mpsSchemes.model none)
 set_tests_properties(regression.parallelRestart regression.parallelBlowUp regression.parallelLeaving
   regression.parallelErrors regression.parallelFunctionObjects regression.parallelBreakwater.standard
   regression.parallelBreakwater.surfaceTension regression.parallelWaveFlume regression.parallelActiveAbsorption
-  regression.parallelSplash PROPERTIES PROCESSORS 2 LABELS "regression;mpi")
+  regression.parallelSplash regression.parallelSplash.noSurfaceTension PROPERTIES PROCESSORS 2 LABELS "regression;mpi")
 
 regression_test(restart ${scripts}/restart.sh ${tutorials}/damBreak ${runs}/restart $<TARGET_FILE:compareStates> 0.05 0.1
   mpsSolution.maxSteps 0)
