@@ -125,6 +125,11 @@ endforeach()
 # domain on 2 ranks; and the errors of a parallel run, each said once by one rank, none a hang.
 regression_test(parallelRestart ${scripts}/parallelRestart.sh ${tutorials}/damBreak ${runs}/parallelRestart
   $<TARGET_FILE:compareStates> 0.05 0.1 1e-6)
+# ... and the absorbing paddle's (test/cases/absorbingPaddleRestart): its correction, written by
+# rank 0 to uniform/waveMaker, read back on 1 and on 3 ranks
+regression_test(parallelRestartActiveAbsorption ${scripts}/parallelRestart.sh
+  ${CMAKE_CURRENT_SOURCE_DIR}/cases/absorbingPaddleRestart ${runs}/parallelRestartActiveAbsorption
+  $<TARGET_FILE:compareStates> 0.05 0.1 1e-6)
 regression_test(parallelBlowUp ${scripts}/blowUp.sh ${tutorials}/hydrostatic ${runs}/parallelBlowUp 2)
 regression_test(parallelLeaving ${scripts}/leaving.sh ${tutorials}/damBreak ${runs}/parallelLeaving 2)
 regression_test(parallelErrors ${scripts}/parallelErrors.sh ${tutorials}/damBreak ${runs}/parallelErrors)
@@ -154,7 +159,8 @@ regression_test(parallelSplash ${scripts}/parallelCase.sh ${CMAKE_CURRENT_SOURCE
 regression_test(parallelSplash.noSurfaceTension ${scripts}/parallelCase.sh
   ${CMAKE_CURRENT_SOURCE_DIR}/cases/parallelSplash ${runs}/parallelSplashNoSurfaceTension 4
   $<TARGET_FILE:compareStates> 1e-6 mpsSchemes.model none)
-set_tests_properties(regression.parallelRestart regression.parallelBlowUp regression.parallelLeaving
+set_tests_properties(regression.parallelRestart regression.parallelRestartActiveAbsorption
+  regression.parallelBlowUp regression.parallelLeaving
   regression.parallelErrors regression.parallelFunctionObjects regression.parallelBreakwater.standard
   regression.parallelBreakwater.surfaceTension regression.parallelWaveFlume regression.parallelActiveAbsorption
   regression.parallelSplash regression.parallelSplash.noSurfaceTension PROPERTIES PROCESSORS 2 LABELS "regression;mpi")
