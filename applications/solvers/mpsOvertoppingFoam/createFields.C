@@ -187,7 +187,5 @@ void mpsSolver::checkDistributable() const
         refuse("system/mpsSchemes", "the velocity filter " + velocityFilter_->description());
     if (const std::string what = projection_->notDistributable(); !what.empty()) refuse("system/mpsSchemes", what);
     for (const auto& f : functionObjects_)
-        if (!f->distributed())
-            refuse("system/controlDict",
-                   "the function object '" + f->name() + "' (energy with byClass keeps a history a particle)");
+        if (!f->distributed()) refuse("system/controlDict", "the function object '" + f->name() + "'");
 }

@@ -18,7 +18,7 @@ const functionObject::table::add<energy> registration("energy");
 
 energy::energy(const std::string& name, const dictionary& d, const functionObjectContext& context)
     : functionObject(name, d), mass_(context.rho * std::pow(context.l0, nDim)), g_(context.g),
-      byClass_(d.getOrDefault<bool>("byClass", false))
+      byClass_(d.getOrDefault<bool>("byClass", false)), lastEnergyField_(name + ".lastEnergy")
 {
     if (!(mass_ > 0.0)) throw std::logic_error("energy: the context has no density or particle spacing");
     std::string columns = "# Time [s]\tkinetic [J/m]\tpotential [J/m]\ttotal [J/m]\tchange since the start [J/m]";
@@ -50,20 +50,26 @@ energy::figures energy::measure(const particles& p, scalar m, const vector& g, c
     return f;
 }
 
-void energy::update(const particles& p, scalar, scalar)
+void energy::update(particles& p, scalar, scalar)
 {
     if (byClass_)
     {
         // The first call (the starting state, also of a restart) only records the energies.
+        const bool first = !p.fields.found(lastEnergyField_);
+        auto& last =
+            first ? p.addField<scalar>(lastEnergyField_, {.written = false}) : p.fields.get<scalar>(lastEnergyField_);
+        // This step's changes over the ranks
+        std::vector<double> change{0.0, 0.0};
         for (std::size_t i = 0; i < p.owned(); ++i)
         {
             if (p.type[i] != particleType::fluid) continue;
             const scalar e = particleEnergy(p, i);
-            const auto [last, isNew] = lastEnergy_.try_emplace(p.id[i], e);
-            if (isNew) continue;
-            (p.freeSurface.empty() || !p.freeSurface[i] ? belowSurfaceChange_ : surfaceChange_) += e - last->second;
-            last->second = e;
+            if (!first) change[p.freeSurface.empty() || !p.freeSurface[i] ? 1 : 0] += e - last[i];
+            last[i] = e;
         }
+        comm().sum(change);
+        surfaceChange_ += change[0];
+        belowSurfaceChange_ += change[1];
     }
     if (started_) return;
     const figures f = measure(p, mass_, g_, comm());

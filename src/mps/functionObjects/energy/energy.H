@@ -37,7 +37,7 @@ Description
 
 #include "functionObjects/functionObject/functionObject.H"
 
-#include <unordered_map>
+#include <string>
 
 namespace mps::functionObjects
 {
@@ -56,15 +56,13 @@ public:
     static figures measure(const particles& p, scalar m, const vector& g,
                            const parallel::communicator& comm = parallel::communicator::self());
 
-    //- Over several ranks without `byClass` (whose per-particle history does not follow a particle
-    //  to another rank yet)
-    bool distributed() const override { return !byClass_; }
+    bool distributed() const override { return true; }
 
     std::string state() const override;
     void restoreState(const dictionary& d) override;
 
 protected:
-    void update(const particles& p, scalar time, scalar dt) override;
+    void update(particles& p, scalar time, scalar dt) override;
     void writeRow(std::ostream& os, const particles& p, scalar time) override;
 
 private:
@@ -74,8 +72,9 @@ private:
     scalar mass_;
     vector g_;
     bool byClass_ = false;
-    //- Each fluid particle's energy at the last step, by particle id
-    std::unordered_map<std::int64_t, scalar> lastEnergy_;
+    //- The particle field of each fluid particle's energy at the last step (byClass; it migrates
+    //  with the particle over several ranks, and is not written)
+    std::string lastEnergyField_;
     //- Summed changes of the particles flagged free surface, and of the others
     scalar surfaceChange_ = 0.0;
     scalar belowSurfaceChange_ = 0.0;

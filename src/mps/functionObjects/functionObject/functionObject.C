@@ -67,7 +67,7 @@ bool functionObject::due(scalar time)
     return false;
 }
 
-void functionObject::execute(const particles& p, scalar time, scalar dt)
+void functionObject::execute(particles& p, scalar time, scalar dt)
 {
     update(p, time, dt);
     if (logging_ && due(time))

@@ -74,8 +74,9 @@ public:
     static std::vector<std::unique_ptr<functionObject>> New(const dictionary& controlDict,
                                                             const functionObjectContext& context);
 
-    //- After every time step (and once for the starting state, with dt = 0)
-    void execute(const particles& p, scalar time, scalar dt);
+    //- After every time step (and once for the starting state, with dt = 0); p is not changed
+    //  but for a function object's own fields of history (which migrate with the particles)
+    void execute(particles& p, scalar time, scalar dt);
 
     const std::string& name() const { return name_; }
 
@@ -98,8 +99,8 @@ protected:
     //  the others compute the rows with it and write nothing)
     void openFile(const functionObjectContext& context, const std::string& fileName, const std::string& header);
 
-    //- Every step: follow the particles
-    virtual void update(const particles&, scalar /*time*/, scalar /*dt*/) {}
+    //- Every step: follow the particles (a history a particle goes in a field of its own)
+    virtual void update(particles&, scalar /*time*/, scalar /*dt*/) {}
     //- At write times: the row after the time column, starting with a separator (on every rank)
     virtual void writeRow(std::ostream& os, const particles& p, scalar time) = 0;
 

@@ -59,7 +59,7 @@ incompressibility::figures incompressibility::measure(const particles& p, scalar
     return f;
 }
 
-void incompressibility::update(const particles& p, scalar, scalar dt)
+void incompressibility::update(particles& p, scalar, scalar dt)
 {
     if (startFluid_ == 0) startFluid_ = std::size_t(comm().sum(std::int64_t(p.count(particleType::fluid))));
     afterStep_ = dt > 0.0;

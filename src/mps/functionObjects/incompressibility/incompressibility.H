@@ -58,7 +58,7 @@ public:
     void restoreState(const dictionary& d) override;
 
 protected:
-    void update(const particles& p, scalar time, scalar dt) override;
+    void update(particles& p, scalar time, scalar dt) override;
     void writeRow(std::ostream& os, const particles& p, scalar time) override;
 
 private:

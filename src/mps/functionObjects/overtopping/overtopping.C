@@ -41,7 +41,7 @@ void overtopping::reserve(std::int64_t id)
     }
 }
 
-void overtopping::update(const particles& p, scalar, scalar)
+void overtopping::update(particles& p, scalar, scalar)
 {
     // Each rank follows the particles it owns. Over several ranks every rank then applies every
     // rank's changes, so that each holds the flags of every id, and a particle that moves to

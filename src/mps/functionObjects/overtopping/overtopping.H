@@ -45,7 +45,7 @@ public:
     long counted() const { return counted_; }
 
     //- Follow the particles over a step (public for tests)
-    void update(const particles& p, scalar time, scalar dt) override;
+    void update(particles& p, scalar time, scalar dt) override;
 
 protected:
     void writeRow(std::ostream& os, const particles& p, scalar time) override;
