@@ -130,6 +130,9 @@ regression_test(parallelRestart ${scripts}/parallelRestart.sh ${tutorials}/damBr
 regression_test(parallelRestartActiveAbsorption ${scripts}/parallelRestart.sh
   ${CMAKE_CURRENT_SOURCE_DIR}/cases/absorbingPaddleRestart ${runs}/parallelRestartActiveAbsorption
   $<TARGET_FILE:compareStates> 0.05 0.1 1e-6)
+# ... OpenMP threads inside the ranks: the wave flume on 2 ranks of 1 and of 2 threads, bit for bit
+regression_test(parallelThreads ${scripts}/threads.sh ${tutorials}/waveFlume ${runs}/parallelThreads
+  $<TARGET_FILE:compareStates> 0.05 2)
 regression_test(parallelBlowUp ${scripts}/blowUp.sh ${tutorials}/hydrostatic ${runs}/parallelBlowUp 2)
 regression_test(parallelLeaving ${scripts}/leaving.sh ${tutorials}/damBreak ${runs}/parallelLeaving 2)
 regression_test(parallelErrors ${scripts}/parallelErrors.sh ${tutorials}/damBreak ${runs}/parallelErrors)
@@ -159,7 +162,7 @@ regression_test(parallelSplash ${scripts}/parallelCase.sh ${CMAKE_CURRENT_SOURCE
 regression_test(parallelSplash.noSurfaceTension ${scripts}/parallelCase.sh
   ${CMAKE_CURRENT_SOURCE_DIR}/cases/parallelSplash ${runs}/parallelSplashNoSurfaceTension 4
   $<TARGET_FILE:compareStates> 1e-6 mpsSchemes.model none)
-set_tests_properties(regression.parallelRestart regression.parallelRestartActiveAbsorption
+set_tests_properties(regression.parallelRestart regression.parallelRestartActiveAbsorption regression.parallelThreads
   regression.parallelBlowUp regression.parallelLeaving
   regression.parallelErrors regression.parallelFunctionObjects regression.parallelBreakwater.standard
   regression.parallelBreakwater.surfaceTension regression.parallelWaveFlume regression.parallelActiveAbsorption

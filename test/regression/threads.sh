@@ -1,10 +1,27 @@
 #!/usr/bin/env bash
 # The result does not depend on the number of OpenMP threads: a tutorial run with 1 and with 2
 # threads ends in the same state, bit for bit:
-#     threads.sh TUTORIAL_DIR WORK_DIR COMPARE_STATES END_TIME
+#     threads.sh TUTORIAL_DIR WORK_DIR COMPARE_STATES END_TIME [RANKS]
+# With RANKS, over that many MPI ranks (-parallel) with 1 and with 2 threads each.
 set -euo pipefail
-tutorial=$1; work=$2; compare=$3; endTime=$4
+tutorial=$1; work=$2; compare=$3; endTime=$4; ranks=${5:-}
 here=$(dirname "$0")
-OMP_NUM_THREADS=1 "$here/runTutorial.sh" "$tutorial" "$work/threads1" endTime "$endTime" writeInterval "$endTime"
-OMP_NUM_THREADS=2 "$here/runTutorial.sh" "$tutorial" "$work/threads2" endTime "$endTime" writeInterval "$endTime"
-"$compare" "$work/threads1/$endTime/particles.vtp" "$work/threads2/$endTime/particles.vtp" 0
+# run WORK THREADS
+run()
+{
+    if [ -z "$ranks" ]; then
+        OMP_NUM_THREADS=$2 "$here/runTutorial.sh" "$tutorial" "$1" endTime "$endTime" writeInterval "$endTime"
+        return
+    fi
+    export MPS_PROJECT_DIR=${MPS_PROJECT_DIR:?}
+    . "$MPS_PROJECT_DIR/etc/bashrc"
+    . "$MPS_PROJECT_DIR/etc/setEntries"
+    . "$here/mpiEnvironment.sh"
+    rm -rf "$1"; mkdir -p "$(dirname "$1")"; cp -r "$tutorial" "$1"; "$1/Allclean"
+    setEntries "$1" endTime "$endTime" writeInterval "$endTime"
+    (cd "$1" && mpsParticleGen -case . > log.mpsParticleGen && MPS_RANK_THREADS=$2 runOnRanks "$ranks" > log.mpsOvertoppingFoam 2>&1)
+}
+run "$work/threads1" 1
+run "$work/threads2" 2
+file=particles.vtp; [ -z "$ranks" ] || file=particles.pvtp
+"$compare" "$work/threads1/$endTime/$file" "$work/threads2/$endTime/$file" 0
