@@ -83,6 +83,7 @@ public:
     bool symmetric() const override { return false; }
     scalar radius() const override { return fit_.radius(); }
     std::string description() const override { return "leastSquares"; }
+    bool distributed() const override { return true; }
 
 private:
     template <class Value>

@@ -32,6 +32,7 @@ public:
 
     void apply(const particles& p, const neighbourList& list, const std::vector<scalar>& phi,
                std::vector<vector>& result) const override;
+    bool distributed() const override { return true; }
 };
 
 } // namespace mps::pressureGradients
