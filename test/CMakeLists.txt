@@ -166,11 +166,16 @@ regression_test(parallelSplash.noSurfaceTension ${scripts}/parallelCase.sh
 regression_test(parallelSplash.leastSquares ${scripts}/parallelCase.sh
   ${CMAKE_CURRENT_SOURCE_DIR}/cases/parallelSplash ${runs}/parallelSplashLeastSquares 4
   $<TARGET_FILE:compareStates> 1e-6 variant leastSquares)
+# ... and with a defect correction (the corrected velocity's divergence reads the copies' velocities)
+regression_test(parallelSplash.defectCorrection ${scripts}/parallelCase.sh
+  ${CMAKE_CURRENT_SOURCE_DIR}/cases/parallelSplash ${runs}/parallelSplashDefectCorrection 4
+  $<TARGET_FILE:compareStates> 1e-6 mpsSchemes.defectCorrections 1)
 set_tests_properties(regression.parallelRestart regression.parallelRestartActiveAbsorption regression.parallelThreads
   regression.parallelBlowUp regression.parallelLeaving
   regression.parallelErrors regression.parallelFunctionObjects regression.parallelBreakwater.standard
   regression.parallelBreakwater.surfaceTension regression.parallelWaveFlume regression.parallelActiveAbsorption
-  regression.parallelSplash regression.parallelSplash.noSurfaceTension regression.parallelSplash.leastSquares PROPERTIES PROCESSORS 2 LABELS "regression;mpi")
+  regression.parallelSplash regression.parallelSplash.noSurfaceTension regression.parallelSplash.leastSquares
+  regression.parallelSplash.defectCorrection PROPERTIES PROCESSORS 2 LABELS "regression;mpi")
 
 regression_test(restart ${scripts}/restart.sh ${tutorials}/damBreak ${runs}/restart $<TARGET_FILE:compareStates> 0.05 0.1
   mpsSolution.maxSteps 0)

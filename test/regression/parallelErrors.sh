@@ -32,6 +32,6 @@ expect unknownMethod 1 "system/decomposeParDict:[0-9]+:[0-9]+: .*method" -np 2 m
 rm system/decomposeParDict
 expect noDecomposeParDict 1 "system/decomposeParDict: not found" -np 2 mpsOvertoppingFoam -parallel -case .
 printf 'numberOfSubdomains: 2\nmethod: rcb\n' > system/decomposeParDict
-sed -i 's/^  relaxation:.*/  source: mixed\n  defectCorrections: 1/' system/mpsSchemes
-expect notDistributedYet 1 "mpsSchemes: pressurePoisson.defectCorrections is not available in a run over several ranks \(-parallel\) yet" \
+sed -i 's/^  relaxation:.*/  source: higherOrder/' system/mpsSchemes
+expect notDistributedYet 1 "mpsSchemes: the PPE source .* is not available in a run over several ranks \(-parallel\) yet" \
     -np 2 mpsOvertoppingFoam -parallel -case .

@@ -173,8 +173,8 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir, bool parallel) : case
 
 void mpsSolver::checkDistributable() const
 {
-    // What the step over several ranks has been written and tested for (the models of the dam
-    // break and the hydrostatic tank); the rest needs its halo exchanges and reductions first.
+    // Each model says whether it has been written and tested for a run over several ranks
+    // (distributed(): its halo exchanges and reductions, checked against a serial run).
     auto refuse = [&](const std::string& file, const std::string& what)
     {
         throw inputError(file + ": " + what + " is not available in a run over several ranks (-parallel) yet; run "
@@ -185,6 +185,8 @@ void mpsSolver::checkDistributable() const
         refuse("system/mpsSchemes", "the regularisation " + regularisation_->description());
     if (velocityFilter_ && !velocityFilter_->distributed())
         refuse("system/mpsSchemes", "the velocity filter " + velocityFilter_->description());
+    if (surfaceTension_ && !surfaceTension_->distributed())
+        refuse("system/mpsSchemes", "the surface-tension model " + surfaceTension_->description());
     if (const std::string what = projection_->notDistributable(); !what.empty()) refuse("system/mpsSchemes", what);
     for (const auto& f : functionObjects_)
         if (!f->distributed()) refuse("system/controlDict", "the function object '" + f->name() + "'");

@@ -137,8 +137,8 @@ poissonSystem projection::solve(particles& p, const neighbourList& list, scalar 
 
 std::string projection::notDistributable() const
 {
-    if (reportDefect_) return "pressurePoisson.defectCorrections";
     if (!gradient_->distributed()) return "the pressure gradient of `gradient.type`";
+    if (!source_->distributed()) return "the PPE source of `pressurePoisson.source`";
     return {};
 }
 
@@ -205,19 +205,22 @@ void projection::correctDefect(poissonSystem system, particles& p, const neighbo
     // The rows whose defect is corrected and measured: fluid unknowns
     auto corrected = [&](std::size_t r)
     { return !system.dirichlet[r] && p.type[system.particleOf[r]] == particleType::fluid; };
+    // Over several ranks: this rank's rows, and the sums over all ranks
+    const std::size_t ownRows = system.ownedRows;
+    const parallel::communicator comm = distribution_ ? distribution_->comm() : parallel::communicator::self();
     // RMS of f(r, i) over those rows
     auto rms = [&](auto f)
     {
-        double sum = 0.0;
-        std::size_t rows = 0;
-        for (std::size_t r = 0; r < system.size(); ++r)
+        std::vector<double> sums{0.0, 0.0}; // sum of squares, rows
+        for (std::size_t r = 0; r < ownRows; ++r)
         {
             if (!corrected(r)) continue;
             const double value = f(r, static_cast<std::size_t>(system.particleOf[r]));
-            sum += value * value;
-            ++rows;
+            sums[0] += value * value;
+            sums[1] += 1.0;
         }
-        return rows > 0 ? std::sqrt(sum / static_cast<double>(rows)) : 0.0;
+        comm.sum(sums);
+        return sums[1] > 0.0 ? std::sqrt(sums[0] / sums[1]) : 0.0;
     };
     defectReport report;
     report.start = rms([&](std::size_t, std::size_t i) { return divergenceStart[i]; });
@@ -228,9 +231,11 @@ void projection::correctDefect(poissonSystem system, particles& p, const neighbo
             velocityChange(p, nearList, dt, du);
             u = p.velocity;
             for (std::size_t i = 0; i < p.size(); ++i) u[i] += du[i];
+            // The divergence reads u at the neighbours: a halo copy's is its owner's
+            if (distribution_) distribution_->updateHalo(u);
             source_->velocityDivergence(p, nearList, u, divergence);
         }
-        for (std::size_t r = 0; r < system.size(); ++r)
+        for (std::size_t r = 0; r < ownRows; ++r)
         {
             const std::size_t i = system.particleOf[r];
             system.rhs[r] =
@@ -242,8 +247,9 @@ void projection::correctDefect(poissonSystem system, particles& p, const neighbo
         // The correction solves count in the run's PPE iterations, and age a kept preconditioner.
         std::vector<scalar> x(system.size(), 0.0);
         solveSystem(system, x, "p (defect correction " + std::to_string(k + 1) + ")", time, timers);
-        for (std::size_t r = 0; r < system.size(); ++r)
+        for (std::size_t r = 0; r < ownRows; ++r)
             if (!system.dirichlet[r]) p.pressure[system.particleOf[r]] += x[r];
+        if (distribution_) distribution_->updateHalo(p.pressure);
     }
     // Before the clipping of negative pressures, which the step applies after this.
     std::cout << "    defect correction, RMS over the fluid unknowns [1/s]: <div u*> " << report.start << "; left:";

@@ -41,6 +41,7 @@ public:
     void computeCurvature(particles& p, const neighbourList& list, const std::vector<std::uint8_t>& layer,
                           std::vector<std::uint8_t>& carriers) const override;
     std::string description() const override;
+    bool distributed() const override { return true; }
 
 protected:
     std::string name() const override { return "nomura"; }

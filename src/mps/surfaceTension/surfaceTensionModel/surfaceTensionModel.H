@@ -93,6 +93,8 @@ public:
 
     virtual std::string description() const;
     scalar sigma() const { return sigma_; }
+    //- Written and tested for a run over several MPI ranks (doc/developerGuide.md)
+    virtual bool distributed() const { return false; }
 
 protected:
     //- The registered name, for the description

@@ -38,6 +38,7 @@ public:
     mixed(const dictionary& dict, const kernel::discretisation& disc);
 
     bool usesVelocity() const override { return true; }
+    bool distributed() const override { return true; }
     void prepare(const particles& p, const neighbourList& list) override;
     void velocityDivergence(const particles& p, const neighbourList& list, const std::vector<vector>& u,
                             std::vector<scalar>& result) const override;

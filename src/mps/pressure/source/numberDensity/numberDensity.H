@@ -32,6 +32,7 @@ public:
         return relaxation_ * rho / (dt * dt) * densityError(p, i);
     }
     bool keepsEnclosedWaterAtRest() const override { return false; }
+    bool distributed() const override { return true; }
 
 private:
     //- gamma [-]

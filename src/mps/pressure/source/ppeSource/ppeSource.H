@@ -60,6 +60,9 @@ public:
     //  step on the start-of-step positions, where n* holds nothing of u*.
     virtual bool usesVelocity() const { return false; }
 
+    //- Written and tested for a run over several MPI ranks (doc/developerGuide.md)
+    virtual bool distributed() const { return false; }
+
     //- The velocity divergence this source is built on, of the velocities u [1/s] (the
     //  projection's defect correction measures with it what the corrected velocities leave);
     //  only a source that usesVelocity() has one
