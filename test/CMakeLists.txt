@@ -166,10 +166,11 @@ regression_test(parallelSplash.noSurfaceTension ${scripts}/parallelCase.sh
 regression_test(parallelSplash.leastSquares ${scripts}/parallelCase.sh
   ${CMAKE_CURRENT_SOURCE_DIR}/cases/parallelSplash ${runs}/parallelSplashLeastSquares 4
   $<TARGET_FILE:compareStates> 1e-6 variant leastSquares)
-# ... and with a defect correction (the corrected velocity's divergence reads the copies' velocities)
+# ... and with a defect correction, whose divergence reads the copies' corrected velocities (without
+# surface tension, whose reach would widen the halo enough without their exchange)
 regression_test(parallelSplash.defectCorrection ${scripts}/parallelCase.sh
   ${CMAKE_CURRENT_SOURCE_DIR}/cases/parallelSplash ${runs}/parallelSplashDefectCorrection 4
-  $<TARGET_FILE:compareStates> 1e-6 mpsSchemes.defectCorrections 1)
+  $<TARGET_FILE:compareStates> 1e-6 mpsSchemes.defectCorrections 1 mpsSchemes.model none)
 set_tests_properties(regression.parallelRestart regression.parallelRestartActiveAbsorption regression.parallelThreads
   regression.parallelBlowUp regression.parallelLeaving
   regression.parallelErrors regression.parallelFunctionObjects regression.parallelBreakwater.standard
