@@ -152,6 +152,8 @@ regression_test(parallelBreakwater.surfaceTension ${scripts}/parallelCase.sh ${t
   ${breakwaterTimes})
 regression_test(parallelWaveFlume ${scripts}/parallelCase.sh ${tutorials}/waveFlume ${runs}/parallelWaveFlume 2
   $<TARGET_FILE:compareStates> 1e-6 endTime 0.1 writeInterval 0.05)
+regression_test(parallelIrregularSea ${scripts}/parallelCase.sh ${tutorials}/irregularWaveFlume
+  ${runs}/parallelIrregularSea 2 $<TARGET_FILE:compareStates> 1e-6 endTime 0.2 writeInterval 0.1)
 regression_test(parallelActiveAbsorption ${scripts}/parallelCase.sh
   ${CMAKE_CURRENT_SOURCE_DIR}/cases/absorbingPaddleRestart ${runs}/parallelActiveAbsorption 2
   $<TARGET_FILE:compareStates> 1e-6 endTime 0.2 writeInterval 0.1)
@@ -174,7 +176,7 @@ regression_test(parallelSplash.defectCorrection ${scripts}/parallelCase.sh
 set_tests_properties(regression.parallelRestart regression.parallelRestartActiveAbsorption regression.parallelThreads
   regression.parallelBlowUp regression.parallelLeaving
   regression.parallelErrors regression.parallelFunctionObjects regression.parallelBreakwater.standard
-  regression.parallelBreakwater.surfaceTension regression.parallelWaveFlume regression.parallelActiveAbsorption
+  regression.parallelBreakwater.surfaceTension regression.parallelWaveFlume regression.parallelIrregularSea regression.parallelActiveAbsorption
   regression.parallelSplash regression.parallelSplash.noSurfaceTension regression.parallelSplash.leastSquares
   regression.parallelSplash.defectCorrection PROPERTIES PROCESSORS 2 LABELS "regression;mpi")
 
