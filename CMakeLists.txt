@@ -16,7 +16,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_SOURCE_DIR}/bin)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOParallelXML ParallelMPI)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOParallelXML)
 find_package(OpenMP)
 find_package(MPI REQUIRED COMPONENTS CXX)
 # Debian's Trilinos: the packages the pressure solver uses, found one by one (faster than

@@ -66,7 +66,7 @@ add_library(mpsCore
 )
 target_include_directories(mpsCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mpsCore PUBLIC Eigen3::Eigen yaml-cpp
-  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOParallelXML VTK::ParallelMPI MPI::MPI_CXX)
+  PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML VTK::IOParallelXML MPI::MPI_CXX)
 # GCC 12 reports a false -Wdangling-pointer inside yaml-cpp 0.7's node/impl.h.
 target_compile_options(mpsCore PUBLIC $<$<CXX_COMPILER_ID:GNU>:-Wno-dangling-pointer>)
 if(OpenMP_CXX_FOUND)

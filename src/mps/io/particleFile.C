@@ -11,8 +11,8 @@
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
-#include <vtkMPIController.h>
 #include <vtkNew.h>
+#include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -237,20 +237,22 @@ vtkSmartPointer<vtkPolyData> toPolyData(const particles& p, std::size_t count, c
     return poly;
 }
 
-//- Appended binary, zlib, 64-bit headers: the settings of every particle file
-//- VTK's communication over the ranks of the run, which its parallel writer needs to list every
-//  rank's piece in the summary. MPI was started by the program (parallelSession); the controller
-//  is kept to the end and never deleted, since deleting it after MPI_Finalize would call MPI.
-vtkMultiProcessController* runController()
+//- The summary (.pvtp) of pieces every rank has written already: VTK's parallel writer, on one
+//  rank, with its pieces' own writing left out. (With VTK's MPI controller every rank would write
+//  its piece inside the writer, and a rank whose piece failed there would leave the others
+//  waiting in the writer's reduce.)
+class summaryWriter : public vtkXMLPPolyDataWriter
 {
-    static vtkMPIController* controller = []
-    {
-        vtkMPIController* c = vtkMPIController::New();
-        c->Initialize(nullptr, nullptr, 1);
-        return c;
-    }();
-    return controller;
-}
+public:
+    static summaryWriter* New();
+    vtkTypeMacro(summaryWriter, vtkXMLPPolyDataWriter);
+
+protected:
+    int WritePiece(int) override { return 1; }
+};
+vtkStandardNewMacro(summaryWriter);
+
+//- Appended binary, zlib, 64-bit headers: the settings of every particle file
 
 template <class Writer> void configure(Writer& writer)
 {
@@ -276,24 +278,35 @@ void writeParticleFile(const std::filesystem::path& file, const particles& p, co
     }
 }
 
-void writeParticlePiece(const std::filesystem::path& summary, const particles& p, std::size_t count,
-                        const particleFileInfo& info, int piece, int pieces, const std::vector<std::string>* optional)
+std::filesystem::path particlePieceFile(const std::filesystem::path& summary, int piece)
 {
-    const auto poly = toPolyData(p, count, info, optional);
-    vtkNew<vtkXMLPPolyDataWriter> writer;
-    writer->SetFileName(summary.c_str());
-    writer->SetInputData(poly);
-    writer->SetNumberOfPieces(pieces);
-    writer->SetStartPiece(piece);
-    writer->SetEndPiece(piece);
-    writer->SetWriteSummaryFile(1);
-    writer->SetController(runController());
+    return summary.parent_path() / (summary.stem().string() + "_" + std::to_string(piece) + ".vtp");
+}
+
+void writeParticlePiece(const std::filesystem::path& summary, const particles& p, std::size_t count,
+                        const particleFileInfo& info, int piece, const std::vector<std::string>* optional)
+{
+    const std::filesystem::path file = particlePieceFile(summary, piece);
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetFileName(file.c_str());
+    writer->SetInputData(toPolyData(p, count, info, optional));
     configure(*writer);
-    if (writer->Write() != 1)
-    {
-        throw std::runtime_error("cannot write piece " + std::to_string(piece) + " of particle file "
-                                 + summary.string());
-    }
+    if (writer->Write() != 1) throw std::runtime_error("cannot write particle file " + file.string());
+}
+
+void writeParticleSummary(const std::filesystem::path& summary, const particles& p, std::size_t count,
+                          const particleFileInfo& info, int pieces, const std::vector<std::string>* optional)
+{
+    vtkNew<summaryWriter> writer;
+    writer->SetFileName(summary.c_str());
+    writer->SetInputData(toPolyData(p, count, info, optional));
+    writer->SetController(nullptr);
+    writer->SetNumberOfPieces(pieces);
+    writer->SetStartPiece(0);
+    writer->SetEndPiece(pieces - 1);
+    writer->SetWriteSummaryFile(1);
+    configure(*writer);
+    if (writer->Write() != 1) throw std::runtime_error("cannot write particle file " + summary.string());
 }
 
 particles readParticleFile(const std::filesystem::path& file, particleFileInfo& info)

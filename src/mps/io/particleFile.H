@@ -43,12 +43,17 @@ const std::vector<std::string>& restartFields();
 void writeParticleFile(const std::filesystem::path& file, const particles& p, const particleFileInfo& info,
                        const std::vector<std::string>* optional = nullptr);
 
-//- Write the first `count` particles of p as piece `piece` of `pieces` of a file written by several
-//  ranks (collective: every rank writes its piece, piece = its rank): particles_<piece>.vtp beside
-//  the summary particles.pvtp, which rank 0 writes (ParaView's parallel PolyData)
+//- A file written by several ranks (ParaView's parallel PolyData): the summary particles.pvtp and
+//  beside it one piece a rank, particles_<piece>.vtp (piece = the rank)
+std::filesystem::path particlePieceFile(const std::filesystem::path& summary, int piece);
+//- Write the first `count` particles of p as piece `piece` of the file `summary` (each rank its
+//  own, no communication)
 void writeParticlePiece(const std::filesystem::path& summary, const particles& p, std::size_t count,
-                        const particleFileInfo& info, int piece, int pieces,
-                        const std::vector<std::string>* optional = nullptr);
+                        const particleFileInfo& info, int piece, const std::vector<std::string>* optional = nullptr);
+//- Write the summary of `pieces` pieces written already, its arrays those of the first `count`
+//  particles of p (every piece has the same; one rank)
+void writeParticleSummary(const std::filesystem::path& summary, const particles& p, std::size_t count,
+                          const particleFileInfo& info, int pieces, const std::vector<std::string>* optional = nullptr);
 
 //- Read a particle file (.vtp, or the pieces of a .pvtp as one); throws inputError naming the file
 //  and the missing array on a bad file

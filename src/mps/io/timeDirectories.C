@@ -131,19 +131,11 @@ void writeTimeDirectory(const fs::path& caseDir, const std::string& name, const 
           });
     if (comm.parallel())
     {
-        // VTK's parallel writer meets the other ranks inside; a rank that failed before that would
-        // leave them waiting, so each first makes sure it can write its piece at all.
-        const fs::path piece = tmp / ("particles_" + std::to_string(comm.rank()) + ".vtp");
-        stage(true,
-              [&]
-              {
-                  std::ofstream probe(piece);
-                  if (!probe) throw std::runtime_error("cannot write " + piece.string());
-              });
-        stage(true,
-              [&] {
-                  writeParticlePiece(tmp / "particles.pvtp", p, owned, info, comm.rank(), comm.size(), optionalFields);
-              });
+        // Each rank its piece, then (all written) rank 0 the summary; a rank that fails stops all
+        // of them at the stage's end, without a collective call left waiting.
+        stage(true, [&] { writeParticlePiece(tmp / "particles.pvtp", p, owned, info, comm.rank(), optionalFields); });
+        stage(comm.master(),
+              [&] { writeParticleSummary(tmp / "particles.pvtp", p, owned, info, comm.size(), optionalFields); });
     }
     stage(comm.master(),
           [&]

@@ -43,7 +43,9 @@ TEST(particlePieces, readBackWholeWithEveryField)
     info.domainMax = vector(3.0, 3.0);
     info.time = 0.25;
     const std::filesystem::path summary = std::filesystem::path(name) / "particles.pvtp";
-    writeParticlePiece(summary, p, p.size() - 1, info, comm.rank(), comm.size());
+    writeParticlePiece(summary, p, p.size() - 1, info, comm.rank());
+    comm.barrier();
+    if (comm.master()) writeParticleSummary(summary, p, p.size() - 1, info, comm.size());
     comm.barrier();
 
     particleFileInfo back;
@@ -72,9 +74,7 @@ TEST(particlePieces, readBackWholeWithEveryField)
     comm.barrier();
     if (comm.master())
     {
-        for (int r = 0; r < comm.size(); ++r)
-            EXPECT_TRUE(
-                std::filesystem::exists(std::filesystem::path(name) / ("particles_" + std::to_string(r) + ".vtp")));
+        for (int r = 0; r < comm.size(); ++r) EXPECT_TRUE(std::filesystem::exists(particlePieceFile(summary, r)));
         if (!std::getenv("KEEP")) std::filesystem::remove_all(name);
     }
 }
