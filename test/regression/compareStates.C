@@ -85,27 +85,22 @@ try
             std::cout << "  " << name << ": largest relative difference " << largest << "\n";
             same = same && largest <= tolerance;
         };
+        // B's field of A's name and type
+        auto inB = [&]<class T>(const std::string& name, const std::vector<T>&) -> const std::vector<T>&
+        {
+            const auto* fb = b.fields.find<T>(name);
+            if (!fb) throw std::runtime_error(std::string(argv[2]) + ": no field " + name);
+            return *fb;
+        };
         flags("freeSurface", a.freeSurface, b.freeSurface);
         for (const std::string& name : a.fields.writtenNames())
         {
             if (const auto* fa = a.fields.find<std::uint8_t>(name))
-            {
-                const auto* fb = b.fields.find<std::uint8_t>(name);
-                if (!fb) throw std::runtime_error(std::string(argv[2]) + ": no field " + name);
-                flags(name, *fa, *fb);
-            }
+                flags(name, *fa, inB(name, *fa));
             else if (const auto* fa = a.fields.find<scalar>(name))
-            {
-                const auto* fb = b.fields.find<scalar>(name);
-                if (!fb) throw std::runtime_error(std::string(argv[2]) + ": no field " + name);
-                values(name, *fa, *fb, [](scalar x) { return std::abs(x); });
-            }
+                values(name, *fa, inB(name, *fa), [](scalar x) { return std::abs(x); });
             else if (const auto* fa = a.fields.find<vector>(name))
-            {
-                const auto* fb = b.fields.find<vector>(name);
-                if (!fb) throw std::runtime_error(std::string(argv[2]) + ": no field " + name);
-                values(name, *fa, *fb, [](const vector& x) { return x.norm(); });
-            }
+                values(name, *fa, inB(name, *fa), [](const vector& x) { return x.norm(); });
         }
     }
     return same ? 0 : 1;

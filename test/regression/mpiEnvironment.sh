@@ -4,12 +4,11 @@ if [ "$(id -u)" = 0 ]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_RO
 export MPS_MPIRUN_OPTIONS="--oversubscribe --mca mpi_yield_when_idle 1 -x OMP_NUM_THREADS"
 
 # runOnRanks RANKS [ARGS...]: mpsOvertoppingFoam -parallel on the case in the current directory over
-# RANKS ranks (its decomposeParDict set to them), one OpenMP thread each (MPS_RANK_THREADS to
-# change it), stopped after 600 s
+# RANKS ranks (its decomposeParDict set to them), one OpenMP thread each, stopped after 600 s
 runOnRanks()
 {
     local ranks=$1; shift
     sed -i "s/^numberOfSubdomains:.*/numberOfSubdomains: $ranks/" system/decomposeParDict
     # shellcheck disable=SC2086
-    OMP_NUM_THREADS=${MPS_RANK_THREADS:-1} timeout 600 mpirun -np "$ranks" $MPS_MPIRUN_OPTIONS mpsOvertoppingFoam -parallel -case . "$@"
+    OMP_NUM_THREADS=1 timeout 600 mpirun -np "$ranks" $MPS_MPIRUN_OPTIONS mpsOvertoppingFoam -parallel -case . "$@"
 }

@@ -10,10 +10,6 @@ tutorial=$1; work=$2; serial=$3; ranks=$4; checked=$5; until=$6; compare=$7; shi
 export MPS_PROJECT_DIR=${MPS_PROJECT_DIR:-$(cd "$(dirname "$0")/../.." && pwd)}
 . "$(dirname "$0")/mpiEnvironment.sh"
 export OMP_NUM_THREADS=1
-rm -rf "$work"; mkdir -p "$(dirname "$work")"; cp -r "$tutorial" "$work"
-"$work/Allclean"
-. "$MPS_PROJECT_DIR/etc/setEntries"
-setEntries "$work" decomposeParDict.numberOfSubdomains "$ranks" "$@"
-"$work/Allrun-parallel"
+MPS_ALLRUN=Allrun-parallel "$(dirname "$0")/runTutorial.sh" "$tutorial" "$work" decomposeParDict.numberOfSubdomains "$ranks" "$@"
 grep -q "Parallel run on $ranks ranks" "$work/log.mpsOvertoppingFoam" || { echo "not run on $ranks ranks" >&2; exit 1; }
 "$compare" "$serial" "$work" 0.005 "$checked" "$until"

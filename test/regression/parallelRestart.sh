@@ -11,11 +11,8 @@ export MPS_PROJECT_DIR=${MPS_PROJECT_DIR:?}
 . "$here/mpiEnvironment.sh"
 export OMP_NUM_THREADS=1
 "$here/runTutorial.sh" "$tutorial" "$work/serial" endTime "$endTime" writeInterval "$stopTime" mpsSolution.maxSteps 0
-rm -rf "$work/two"; cp -r "$tutorial" "$work/two"; "$work/two/Allclean"
-. "$MPS_PROJECT_DIR/etc/setEntries"
-setEntries "$work/two" endTime "$stopTime" writeInterval "$stopTime" mpsSolution.maxSteps 0 \
-    decomposeParDict.numberOfSubdomains 2
-"$work/two/Allrun-parallel"
+MPS_ALLRUN=Allrun-parallel "$here/runTutorial.sh" "$tutorial" "$work/two" endTime "$stopTime" writeInterval "$stopTime" \
+    mpsSolution.maxSteps 0 decomposeParDict.numberOfSubdomains 2
 [ -f "$work/two/$stopTime/particles.pvtp" ] || { echo "the 2-rank run wrote no pieces at $stopTime" >&2; exit 1; }
 for ranks in 1 3; do
     run="$work/restartOn$ranks"

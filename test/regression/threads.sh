@@ -11,15 +11,11 @@ run()
 {
     if [ -z "$ranks" ]; then
         OMP_NUM_THREADS=$2 "$here/runTutorial.sh" "$tutorial" "$1" endTime "$endTime" writeInterval "$endTime"
-        return
+    else
+        . "$here/mpiEnvironment.sh"
+        OMP_NUM_THREADS=$2 MPS_ALLRUN=Allrun-parallel "$here/runTutorial.sh" "$tutorial" "$1" endTime "$endTime" \
+            writeInterval "$endTime" decomposeParDict.numberOfSubdomains "$ranks"
     fi
-    export MPS_PROJECT_DIR=${MPS_PROJECT_DIR:?}
-    . "$MPS_PROJECT_DIR/etc/bashrc"
-    . "$MPS_PROJECT_DIR/etc/setEntries"
-    . "$here/mpiEnvironment.sh"
-    rm -rf "$1"; mkdir -p "$(dirname "$1")"; cp -r "$tutorial" "$1"; "$1/Allclean"
-    setEntries "$1" endTime "$endTime" writeInterval "$endTime"
-    (cd "$1" && mpsParticleGen -case . > log.mpsParticleGen && MPS_RANK_THREADS=$2 runOnRanks "$ranks" > log.mpsOvertoppingFoam 2>&1)
 }
 run "$work/threads1" 1
 run "$work/threads2" 2

@@ -91,11 +91,6 @@ std::size_t readHeader(parallel::unpacker& in, const fieldRegistry& fields)
     return packed;
 }
 
-} // namespace
-
-namespace
-{
-
 //- The values pack wrote after its header, over the particles [first, first + count)
 void unpackFields(particles& p, parallel::unpacker& in, std::size_t first, std::size_t count)
 {

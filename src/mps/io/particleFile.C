@@ -238,9 +238,10 @@ vtkSmartPointer<vtkPolyData> toPolyData(const particles& p, std::size_t count, c
 }
 
 //- The summary (.pvtp) of pieces every rank has written already: VTK's parallel writer, on one
-//  rank, with its pieces' own writing left out. (With VTK's MPI controller every rank would write
-//  its piece inside the writer, and a rank whose piece failed there would leave the others
-//  waiting in the writer's reduce.)
+//  rank, with its pieces' own writing left out; each piece is listed (its file is there, empty or
+//  not), and the arrays are those of the writer's input. (With VTK's MPI controller every rank
+//  would write its piece inside the writer, and a rank whose piece failed there would leave the
+//  others waiting in the writer's reduce.)
 class summaryWriter : public vtkXMLPPolyDataWriter
 {
 public:
@@ -248,7 +249,11 @@ public:
     vtkTypeMacro(summaryWriter, vtkXMLPPolyDataWriter);
 
 protected:
-    int WritePiece(int) override { return 1; }
+    int WritePieceInternal() override
+    {
+        PieceWrittenFlags[GetCurrentPiece()] = 1;
+        return 1;
+    }
 };
 vtkStandardNewMacro(summaryWriter);
 
@@ -294,12 +299,13 @@ void writeParticlePiece(const std::filesystem::path& summary, const particles& p
     if (writer->Write() != 1) throw std::runtime_error("cannot write particle file " + file.string());
 }
 
-void writeParticleSummary(const std::filesystem::path& summary, const particles& p, std::size_t count,
-                          const particleFileInfo& info, int pieces, const std::vector<std::string>* optional)
+void writeParticleSummary(const std::filesystem::path& summary, const particles& p, const particleFileInfo& info,
+                          int pieces, const std::vector<std::string>* optional)
 {
     vtkNew<summaryWriter> writer;
     writer->SetFileName(summary.c_str());
-    writer->SetInputData(toPolyData(p, count, info, optional));
+    // The summary lists the arrays, not their values: none of the particles is converted
+    writer->SetInputData(toPolyData(p, 0, info, optional));
     writer->SetController(nullptr);
     writer->SetNumberOfPieces(pieces);
     writer->SetStartPiece(0);

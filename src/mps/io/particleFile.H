@@ -50,10 +50,10 @@ std::filesystem::path particlePieceFile(const std::filesystem::path& summary, in
 //  own, no communication)
 void writeParticlePiece(const std::filesystem::path& summary, const particles& p, std::size_t count,
                         const particleFileInfo& info, int piece, const std::vector<std::string>* optional = nullptr);
-//- Write the summary of `pieces` pieces written already, its arrays those of the first `count`
-//  particles of p (every piece has the same; one rank)
-void writeParticleSummary(const std::filesystem::path& summary, const particles& p, std::size_t count,
-                          const particleFileInfo& info, int pieces, const std::vector<std::string>* optional = nullptr);
+//- Write the summary of `pieces` pieces written already, its arrays those of p (every piece has
+//  the same; one rank)
+void writeParticleSummary(const std::filesystem::path& summary, const particles& p, const particleFileInfo& info,
+                          int pieces, const std::vector<std::string>* optional = nullptr);
 
 //- Read a particle file (.vtp, or the pieces of a .pvtp as one); throws inputError naming the file
 //  and the missing array on a bad file

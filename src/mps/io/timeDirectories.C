@@ -135,7 +135,7 @@ void writeTimeDirectory(const fs::path& caseDir, const std::string& name, const 
         // of them at the stage's end, without a collective call left waiting.
         stage(true, [&] { writeParticlePiece(tmp / "particles.pvtp", p, owned, info, comm.rank(), optionalFields); });
         stage(comm.master(),
-              [&] { writeParticleSummary(tmp / "particles.pvtp", p, owned, info, comm.size(), optionalFields); });
+              [&] { writeParticleSummary(tmp / "particles.pvtp", p, info, comm.size(), optionalFields); });
     }
     stage(comm.master(),
           [&]

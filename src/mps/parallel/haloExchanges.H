@@ -40,6 +40,11 @@ protected:
     //- Is x true on any rank (collective)?
     bool anyRank(bool x) const { return distribution_ ? distribution_->comm().any(x) : x; }
 
+    //- The distribution handed over; null in a serial run
+    const particleDistribution* distribution() const { return distribution_; }
+    //- The ranks the particles are distributed over (this one alone without a distribution)
+    communicator ranks() const { return distribution_ ? distribution_->comm() : communicator::self(); }
+
 private:
     const particleDistribution* distribution_ = nullptr;
 };

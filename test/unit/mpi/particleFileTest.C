@@ -45,7 +45,7 @@ TEST(particlePieces, readBackWholeWithEveryField)
     const std::filesystem::path summary = std::filesystem::path(name) / "particles.pvtp";
     writeParticlePiece(summary, p, p.size() - 1, info, comm.rank());
     comm.barrier();
-    if (comm.master()) writeParticleSummary(summary, p, p.size() - 1, info, comm.size());
+    if (comm.master()) writeParticleSummary(summary, p, info, comm.size());
     comm.barrier();
 
     particleFileInfo back;

@@ -64,20 +64,20 @@ void projection::apply(particles& p, const neighbourList& nearList, const neighb
         phaseTimers::scope timer(timers, phaseTimers::operators);
         operators::numberDensity(p, nearList, disc_.reNumberDensity, p.numberDensity);
     }
-    if (distribution_)
+    if (distribution())
     {
         phaseTimers::scope timer(timers, phaseTimers::halo);
-        distribution_->updateHalo(p.numberDensity);
+        updateHalo(p.numberDensity);
     }
     {
         phaseTimers::scope timer(timers, phaseTimers::freeSurface);
         criterion_.markFreeSurface(p, disc_.numberDensity.n0, list);
     }
-    if (distribution_)
+    if (distribution())
     {
         // A copy's flag is its owner's (the empty-cell test sees the owner's whole neighbourhood)
         phaseTimers::scope timer(timers, phaseTimers::halo);
-        distribution_->updateHalo(p.freeSurface);
+        updateHalo(p.freeSurface);
     }
     {
         phaseTimers::scope timer(timers, phaseTimers::assembly);
@@ -97,7 +97,7 @@ poissonSystem projection::solve(particles& p, const neighbourList& list, scalar 
     {
         phaseTimers::scope timer(timers, phaseTimers::assembly);
         system = assemble(p, list, laplacian_, *source_, compressibility_, rho_, dt, solver_->newEntryStorage(),
-                          distribution_);
+                          distribution());
     }
 
     // Warm start from the previous pressure.
@@ -112,10 +112,10 @@ poissonSystem projection::solve(particles& p, const neighbourList& list, scalar 
         const scalar value = system.dirichlet[r] ? 0.0 : x[r];
         p.pressure[system.particleOf[r]] = value;
     }
-    if (distribution_)
+    if (distribution())
     {
         phaseTimers::scope timer(timers, phaseTimers::halo);
-        distribution_->updateHalo(p.pressure);
+        updateHalo(p.pressure);
     }
 
     if (system.referencedClusters > 0)
@@ -207,7 +207,7 @@ void projection::correctDefect(poissonSystem system, particles& p, const neighbo
     { return !system.dirichlet[r] && p.type[system.particleOf[r]] == particleType::fluid; };
     // Over several ranks: this rank's rows, and the sums over all ranks
     const std::size_t ownRows = system.ownedRows;
-    const parallel::communicator comm = distribution_ ? distribution_->comm() : parallel::communicator::self();
+    const parallel::communicator comm = ranks();
     // RMS of f(r, i) over those rows
     auto rms = [&](auto f)
     {
@@ -232,7 +232,7 @@ void projection::correctDefect(poissonSystem system, particles& p, const neighbo
             u = p.velocity;
             for (std::size_t i = 0; i < p.size(); ++i) u[i] += du[i];
             // The divergence reads u at the neighbours: a halo copy's is its owner's
-            if (distribution_) distribution_->updateHalo(u);
+            updateHalo(u);
             source_->velocityDivergence(p, nearList, u, divergence);
         }
         for (std::size_t r = 0; r < ownRows; ++r)
@@ -249,7 +249,7 @@ void projection::correctDefect(poissonSystem system, particles& p, const neighbo
         solveSystem(system, x, "p (defect correction " + std::to_string(k + 1) + ")", time, timers);
         for (std::size_t r = 0; r < ownRows; ++r)
             if (!system.dirichlet[r]) p.pressure[system.particleOf[r]] += x[r];
-        if (distribution_) distribution_->updateHalo(p.pressure);
+        updateHalo(p.pressure);
     }
     // Before the clipping of negative pressures, which the step applies after this.
     std::cout << "    defect correction, RMS over the fluid unknowns [1/s]: <div u*> " << report.start << "; left:";

@@ -48,6 +48,7 @@ Description
 
 #include "core/particles.H"
 #include "kernel/discretisation.H"
+#include "parallel/haloExchanges.H"
 #include "pressure/linearSolver.H"
 #include "pressure/poissonSystem.H"
 
@@ -67,16 +68,12 @@ namespace freeSurface
 {
 class freeSurfaceCriterion;
 }
-namespace parallel
-{
-class particleDistribution;
-}
 } // namespace mps
 
 namespace mps::pressure
 {
 
-class projection
+class projection : public parallel::haloExchanges
 {
 public:
     //- The solves of the run so far
@@ -115,9 +112,8 @@ public:
     const defectReport& lastDefect() const { return lastDefect_; }
     const linearSolver& solver() const { return *solver_; }
 
-    //- Take the step over the ranks of a distribution (null: serial): the PPE is solved over all
-    //  of them, and the halo copies get their owners' number density, flags and pressure
-    void setDistribution(const parallel::particleDistribution* distribution) { distribution_ = distribution; }
+    // Over the ranks of a distribution (setDistribution; none: serial) the PPE is solved over all
+    // of them, and the halo copies get their owners' number density, flags and pressure.
     //- Does the case use what the step over several ranks does not have yet? (its name, or empty)
     std::string notDistributable() const;
 
@@ -154,7 +150,6 @@ private:
     solveResult lastSolve_;
     bool onPredictedPositions_;
     statistics statistics_;
-    const parallel::particleDistribution* distribution_ = nullptr;
     bool warnedEnclosedWater_ = false;
 };
 
