@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <random>
 
 using namespace mps;
@@ -208,4 +209,68 @@ TEST(leastSquaresLaplacianFilter, checksItsEntries)
     const std::string walls = test::inputErrorOf([] { filterOf("viscosity: 1e-3\nwalls: noSlip\n"); });
     EXPECT_NE(walls.find("system/mpsSchemes:2:"), std::string::npos) << walls;
     EXPECT_NE(walls.find("slip"), std::string::npos) << walls;
+}
+
+TEST(leastSquaresLaplacianFilter, biLaplacianLeavesAUniformCurvatureAlone)
+{
+    // power 2: u = (y^2, x^2) has lap u = (2, 2) everywhere, which the Laplacian filter takes for
+    // noise (the test above) and the bi-Laplacian leaves alone, as it does a potential flow
+    particles p = disorderedBlock(20, 18, 0.2, 13);
+    for (std::size_t i = 0; i < p.size(); ++i)
+        p.velocity[i] = vector(p.position[i].y() * p.position[i].y(), p.position[i].x() * p.position[i].x());
+    const std::vector<vector> du = changeOf(p, "viscosity: 1e-3\npower: 2\n");
+    int acted = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        EXPECT_LT(du[i].norm(), 1e-15) << "particle " << i;
+        const int column = int(i) % 20, row = int(i) / 20;
+        acted += column > 3 && column < 16 && row > 3 && row < 14;
+    }
+    EXPECT_GT(acted, 0);
+}
+
+TEST(leastSquaresLaplacianFilter, biLaplacianTakesTheEnergyOutOfParticleScaleNoise)
+{
+    particles p = disorderedBlock(18, 16, 0.15, 5);
+    std::mt19937 random(3);
+    std::uniform_real_distribution<scalar> noise(-0.01, 0.01);
+    for (vector& u : p.velocity) u = vector(noise(random), noise(random));
+    const std::vector<vector> du = changeOf(p, "viscosity: 1e-3\npower: 2\n");
+    scalar before = 0.0, after = 0.0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        before += p.velocity[i].squaredNorm();
+        after += (p.velocity[i] + du[i]).squaredNorm();
+    }
+    // About as much as the Laplacian takes (the test above): fewer particles are filtered (the second
+    // fit needs first ones at its neighbours, three layers in from the block's edges)
+    std::cout << "white noise: " << 100 * (1 - after / before) << " % of the energy taken out\n";
+    EXPECT_LT(after, 0.995 * before);
+    EXPECT_GT(after, 0.5 * before);
+    // Its rate against the Laplacian's on a wave of n spacings: alike at 3 l0, where the least-squares
+    // Laplacian is largest (about a quarter of k^2 there), 0.4 times at 8 l0
+    for (const auto& [n, ratio] : std::vector<std::pair<int, double>>{{3, 1.0}, {8, 0.4}})
+    {
+        for (std::size_t i = 0; i < p.size(); ++i)
+            p.velocity[i] = vector(0.0, std::sin(2 * M_PI * p.position[i].x() / (n * l0)));
+        const std::vector<vector> laplacian = changeOf(p), biLaplacian = changeOf(p, "viscosity: 1e-3\npower: 2\n");
+        scalar rate1 = 0.0, rate2 = 0.0;
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            rate1 += laplacian[i].dot(p.velocity[i]);
+            rate2 += biLaplacian[i].dot(p.velocity[i]);
+        }
+        std::cout << "a wave of " << n << " l0: the bi-Laplacian damps it " << rate2 / rate1
+                  << " times as fast as the Laplacian\n";
+        EXPECT_LT(rate1, 0.0);
+        EXPECT_LT(rate2, 0.0);
+        EXPECT_NEAR(rate2 / rate1, ratio, 0.25 * ratio) << n << " l0";
+    }
+}
+
+TEST(leastSquaresLaplacianFilter, checksItsPower)
+{
+    const std::string power = test::inputErrorOf([] { filterOf("viscosity: 1e-3\npower: 3\n"); });
+    EXPECT_NE(power.find("system/mpsSchemes:2:"), std::string::npos) << power;
+    EXPECT_NE(power.find("expected 1"), std::string::npos) << power;
 }

@@ -137,6 +137,7 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir, bool parallel) : case
         projection_->setDistribution(&distribution_);
         if (regularisation_) regularisation_->setDistribution(&distribution_);
         if (surfaceTension_) surfaceTension_->setDistribution(&distribution_);
+        if (velocityFilter_) velocityFilter_->setDistribution(&distribution_);
         if (waveMaker_) waveMaker_->setCommunicator(comm());
         // Every rank has read all the particles (of one file, or of the pieces of a parallel run on
         // any number of ranks) and built the models from them alike; now each keeps a block of

@@ -40,37 +40,69 @@ const char* nameOf(leastSquaresLaplacian::wallTreatment walls)
     }
 }
 
+int powerOf(const dictionary& dict)
+{
+    const int power = dict.getOrDefault<int>("power", 1);
+    if (power != 1 && power != 2)
+        dict.fail("power", "keyword 'power': expected 1 (the Laplacian) or 2 (the bi-Laplacian)");
+    return power;
+}
+
 } // namespace
 
 leastSquaresLaplacian::leastSquaresLaplacian(const dictionary& dict, const kernel::discretisation& disc)
     : viscosity_(viscosityOf(dict)),
       fit_(disc.reLaplacian, disc.l0, laplacianModels::leastSquaresFit::conditionLimitEntry(dict)),
-      walls_(wallsOf(dict.getChoice("walls", {"none", "slip", "zeroGradient"}, "none")))
+      walls_(wallsOf(dict.getChoice("walls", {"none", "slip", "zeroGradient"}, "none"))), power_(powerOf(dict)),
+      scale2_(disc.l0 * disc.l0)
 {
 }
 
 void leastSquaresLaplacian::velocityChange(const particles& p, const neighbourList& list, scalar dt,
                                            std::vector<vector>& du) const
 {
-    if (walls_ == wallTreatment::slip)
-        slipWallSum(p, list, du);
-    else
-        // zeroGradient: the walls complete the fit, and their terms u_j - u_i are zero
-        sumOverRows(p, list, p.velocity, du,
+    std::vector<std::uint8_t> fitted;
+    laplacian(p, list, du, fitted);
+    scalar factor = dt * viscosity_;
+    if (power_ == 2)
+    {
+        // The second Laplacian reads the first at neighbours: a halo copy's is its owner's
+        updateHalo(du);
+        updateHalo(fitted);
+        const std::vector<vector> lapU = std::move(du);
+        sumOverRows(p, list, lapU, du,
                     [&](std::size_t i, std::span<const std::int32_t> neighbours, scalar* a)
-                    {
-                        if (p.type[i] != particleType::fluid || p.freeSurface[i]) return false;
-                        const bool withWalls = walls_ == wallTreatment::zeroGradient;
-                        if (!fit_.coefficients(p, neighbours, i, withWalls, a)) return false;
-                        for (std::size_t k = 0; withWalls && k < neighbours.size(); ++k)
-                            if (p.type[neighbours[k]] == particleType::wall) a[k] = 0.0;
-                        return true;
-                    });
-    const scalar factor = dt * viscosity_;
+                    { return fitted[i] && fit_.coefficients(p, neighbours, i, false, a, &fitted); });
+        factor = -dt * viscosity_ * scale2_;
+    }
     for (vector& change : du) change *= factor;
 }
 
-void leastSquaresLaplacian::slipWallSum(const particles& p, const neighbourList& list, std::vector<vector>& sum) const
+void leastSquaresLaplacian::laplacian(const particles& p, const neighbourList& list, std::vector<vector>& lapU,
+                                      std::vector<std::uint8_t>& fitted) const
+{
+    fitted.assign(p.size(), 0);
+    if (walls_ == wallTreatment::slip)
+    {
+        slipWallSum(p, list, lapU, fitted);
+        return;
+    }
+    // zeroGradient: the walls complete the fit, and their terms u_j - u_i are zero
+    sumOverRows(p, list, p.velocity, lapU,
+                [&](std::size_t i, std::span<const std::int32_t> neighbours, scalar* a)
+                {
+                    if (p.type[i] != particleType::fluid || p.freeSurface[i]) return false;
+                    const bool withWalls = walls_ == wallTreatment::zeroGradient;
+                    if (!fit_.coefficients(p, neighbours, i, withWalls, a)) return false;
+                    for (std::size_t k = 0; withWalls && k < neighbours.size(); ++k)
+                        if (p.type[neighbours[k]] == particleType::wall) a[k] = 0.0;
+                    fitted[i] = 1;
+                    return true;
+                });
+}
+
+void leastSquaresLaplacian::slipWallSum(const particles& p, const neighbourList& list, std::vector<vector>& sum,
+                                        std::vector<std::uint8_t>& fitted) const
 {
     sum.assign(p.size(), vector::Zero());
     forEachParticle(p.size(),
@@ -81,6 +113,7 @@ void leastSquaresLaplacian::slipWallSum(const particles& p, const neighbourList&
                         thread_local std::vector<scalar> a;
                         a.resize(neighbours.size());
                         if (!fit_.coefficients(p, neighbours, i, true, a.data())) return;
+                        fitted[i] = 1;
                         // The normal from the walls to i: the mean direction of the wall
                         // neighbours, weighted as the fit weighs them
                         vector normal = vector::Zero();
@@ -110,7 +143,8 @@ std::string leastSquaresLaplacian::description() const
 {
     std::ostringstream s;
     s << "leastSquaresLaplacian (viscosity " << viscosity_ << " m^2/s"
-      << (walls_ == wallTreatment::none ? "" : std::string(", walls ") + nameOf(walls_)) << ")";
+      << (walls_ == wallTreatment::none ? "" : std::string(", walls ") + nameOf(walls_))
+      << (power_ == 2 ? ", power 2: the bi-Laplacian" : "") << ")";
     return s.str();
 }
 

@@ -33,6 +33,22 @@ Description
     free-surface particles it does nothing. The free-surface
     flags are those of the last pressure step (none in a run's first step).
 
+    With `power: 2` the filter is scale-selective: the least-squares
+    Laplacian applied twice,
+
+        du_i = -dt nu_f l0^2 <lap <lap u>>_i.
+
+    The fit smooths what it differentiates: on particles its Laplacian of a
+    wave of length 3 l0 is a quarter of -k^2, of 2 l0 a tenth, and it is
+    largest at about 3 l0. Squared and scaled by l0^2, it damps that
+    shortest noise about as the Laplacian of the same nu_f does, and a wave of
+    6 l0 half as fast, of 8 l0 about 0.4 times (1/16 of the Laplacian's rate
+    at (l0/pi)^2; the unit test), so the particle-scale noise goes while what
+    a steep wave stirs up over several spacings is left. The second Laplacian
+    is fitted over the neighbours that have a first one (fluid particles off
+    the surface whose fit holds), so the layers next to the surface and to a
+    wall are filtered less or not at all.
+
     The filter is explicit: nu_f dt / l0^2 must stay well under 0.1 (0.01 at
     nu_f = 1e-3 m^2/s, dt = 1e-3 s, l0 = 0.01 m); the viscous time-step limit
     (0.2 l0^2 / nu) takes nu_f with water's nu.
@@ -43,6 +59,7 @@ Description
           viscosity: 1e-3       # nu_f [m^2/s]
           conditionLimit: 0.2   # the fit's, as the Laplacian model's
           walls: none           # none | slip | zeroGradient: the walls in the fit (above)
+          power: 1              # 1: nu_f lap u; 2: -nu_f l0^2 lap lap u (above)
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -70,15 +87,25 @@ public:
 
     scalar viscosity() const override { return viscosity_; }
     std::string description() const override;
-    bool distributed() const override { return true; }
+    //- The bi-Laplacian exchanges its first Laplacian, but has not been run against a serial run
+    bool distributed() const override { return power_ == 1; }
 
 private:
     //- du_i / (dt nu_f) with the walls in the fit at the mirrored velocity
-    void slipWallSum(const particles& p, const neighbourList& list, std::vector<vector>& sum) const;
+    void slipWallSum(const particles& p, const neighbourList& list, std::vector<vector>& sum,
+                     std::vector<std::uint8_t>& fitted) const;
+
+    //- <lap u> into lapU, and which particles the fit gave it (the rest zero)
+    void laplacian(const particles& p, const neighbourList& list, std::vector<vector>& lapU,
+                   std::vector<std::uint8_t>& fitted) const;
 
     scalar viscosity_;
     laplacianModels::leastSquaresFit fit_;
     wallTreatment walls_;
+    //- 1: the Laplacian; 2: the Laplacian of the Laplacian
+    int power_;
+    //- l0^2, the bi-Laplacian's length squared [m^2]
+    scalar scale2_;
 };
 
 } // namespace mps::velocityFilters

@@ -18,6 +18,7 @@ Description
 #include "core/particles.H"
 #include "io/runTimeSelectionTable.H"
 #include "kernel/discretisation.H"
+#include "parallel/haloExchanges.H"
 
 #include <memory>
 #include <string>
@@ -28,7 +29,8 @@ namespace mps
 
 class neighbourList;
 
-class velocityFilter
+//- A model whose stencil reads values it computed at neighbours exchanges them (haloExchanges)
+class velocityFilter : public parallel::haloExchanges
 {
 public:
     static constexpr const char* familyName = "velocity filter";

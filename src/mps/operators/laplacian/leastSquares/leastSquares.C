@@ -85,7 +85,7 @@ leastSquaresFit::leastSquaresFit(scalar radius, scalar l0, scalar conditionLimit
 scalar leastSquaresFit::weight(scalar r) const { return fitWeight(r, radius_); }
 
 bool leastSquaresFit::coefficients(const particles& p, std::span<const std::int32_t> neighbours, std::size_t i,
-                                   bool withWalls, scalar* a) const
+                                   bool withWalls, scalar* a, const std::vector<std::uint8_t>* carries) const
 {
     const scalar re2 = radius_ * radius_;
     // Each neighbour's basis q(r_ij) and weight w_ij, once; the weight is zero for one that does not
@@ -103,6 +103,7 @@ bool leastSquaresFit::coefficients(const particles& p, std::span<const std::int3
         const scalar r2 = rij.squaredNorm();
         if (!((type == particleType::fluid || (withWalls && type == particleType::wall)) && r2 < re2 && r2 > 0.0))
             continue;
+        if (carries && !(*carries)[std::size_t(neighbours[k])]) continue;
         q[k] = basis(rij, radius_);
         w[k] = fitWeight(std::sqrt(r2), radius_);
         moment.noalias() += w[k] * q[k] * q[k].transpose();

@@ -47,10 +47,11 @@ public:
     leastSquaresFit(scalar radius, scalar l0, scalar conditionLimit);
 
     //- a_ij of particle i for each of its neighbours, in list order, over the neighbours that carry
-    //  a value (fluid particles, and wall particles when withWalls) within the radius; false, with
-    //  every a_ij zero, where the fit is ill-conditioned or its coefficients sum to zero or less
+    //  a value (fluid particles, and wall particles when withWalls; of those, with `carries`, only
+    //  the ones it flags) within the radius; false, with every a_ij zero, where the fit is
+    //  ill-conditioned or its coefficients sum to zero or less
     bool coefficients(const particles& p, std::span<const std::int32_t> neighbours, std::size_t i, bool withWalls,
-                      scalar* a) const;
+                      scalar* a, const std::vector<std::uint8_t>* carries = nullptr) const;
 
     scalar radius() const { return radius_; }
 
