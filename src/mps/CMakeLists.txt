@@ -40,6 +40,7 @@ add_library(mpsCore
   functionObjects/overtopping/overtopping.C
   functionObjects/waveGauges/waveGauges.C
   functionObjects/pressureProbes/pressureProbes.C
+  functionObjects/runUp/runUp.C
   functionObjects/energy/energy.C
   functionObjects/incompressibility/incompressibility.C
   pressure/poissonSystem.C

@@ -5,7 +5,9 @@
 #include "functionObjects/incompressibility/incompressibility.H"
 #include "functionObjects/overtopping/overtopping.H"
 #include "functionObjects/pressureProbes/pressureProbes.H"
+#include "functionObjects/runUp/runUp.H"
 #include "functionObjects/waveGauges/waveGauges.H"
+#include "inputErrorOf.H"
 #include "io/dictionary.H"
 #include "testLattice.H"
 
@@ -296,4 +298,69 @@ TEST(energy, changeByClassFollowsEachParticlesFlag)
     EXPECT_NEAR(row[5], m * 9.81 * 0.1 + 0.5 * m, 1e-12);
     EXPECT_NEAR(row[6], 0.5 * m * 4.0, 1e-12);
     std::filesystem::remove_all(dir);
+}
+
+namespace
+{
+//- Water 10 rows deep against a vertical wall region "wall" (three columns at x >= 0.2), with a
+//  sheet two particles thick up the wall to y = 0.25 and a drop on the wall at y = 0.35 that has
+//  come off it; the other wall region "bed" under it all
+particles wallWithRunUp()
+{
+    particles p;
+    p.regionNames = {"water", "bed", "wall"};
+    std::int64_t id = 0;
+    for (int i = 0; i < 20; ++i)
+        for (int j = 0; j < 10; ++j) p.append(vector(i * l0, j * l0), particleType::fluid, id++, 0);
+    for (int j = 10; j <= 25; ++j)
+        for (int i = 18; i < 20; ++i) p.append(vector(i * l0, j * l0), particleType::fluid, id++, 0);
+    p.append(vector(0.19, 0.35), particleType::fluid, id++, 0);
+    for (int i = -3; i < 23; ++i)
+        for (int j = -3; j < 0; ++j) p.append(vector(i * l0, j * l0), particleType::wall, id++, 1);
+    for (int i = 20; i < 23; ++i)
+        for (int j = 0; j < 50; ++j) p.append(vector(i * l0, j * l0), particleType::wall, id++, 2);
+    p.freeSurface.assign(p.size(), 0);
+    return p;
+}
+} // namespace
+
+TEST(runUp, isTheTopOfTheWaterConnectedToTheBodyOnTheWall)
+{
+    const particles p = wallWithRunUp();
+    // The drop at 0.35 is on the wall but not connected; the sheet's top particle is at 0.25
+    const functionObjects::runUp::point r = functionObjects::runUp::measure(p, 2, l0, 1.5 * l0, 1.5 * l0);
+    EXPECT_NEAR(r.y, 0.25 + 0.5 * l0, 1e-12);
+    EXPECT_NEAR(r.x, 0.19, 1e-12);
+    // On the bed region the highest water touching it is the bottom row
+    EXPECT_NEAR(functionObjects::runUp::measure(p, 1, l0, 1.5 * l0, 1.5 * l0).y, 0.5 * l0, 1e-12);
+    // Joined to the sheet (a gap of 11 spacings), the drop is run-up
+    EXPECT_NEAR(functionObjects::runUp::measure(p, 2, l0, 1.5 * l0, 11 * l0).y, 0.35 + 0.5 * l0, 1e-12);
+}
+
+TEST(runUp, logsAndSummarisesAndNamesABadRegion)
+{
+    const auto dir = std::filesystem::temp_directory_path() / "mpsFunctionObjectsTest.runUp";
+    std::filesystem::remove_all(dir);
+    const auto controlDict = dictionary::parse("functions:\n  runUp: {type: runUp, wall: wall}\n"
+                                               "  bad: {type: runUp, wall: paddle}\n",
+                                               "system/controlDict");
+    auto objects = functionObject::New(controlDict, {dir, "0", l0, 2.1 * l0});
+    ASSERT_EQ(objects.size(), 2u);
+    particles p = wallWithRunUp();
+    objects[0]->execute(p, 0.0, 0.0);
+    const std::vector<double> row = lastRow(dir / "postProcessing/runUp/0/runUp.dat");
+    ASSERT_EQ(row.size(), 3u);
+    EXPECT_NEAR(row[1], 0.255, 1e-12);
+    EXPECT_NE(objects[0]->summary().find("highest 0.255 m at t = 0 s"), std::string::npos) << objects[0]->summary();
+    const std::string bad = test::inputErrorOf([&] { objects[1]->execute(p, 0.0, 0.0); });
+    EXPECT_NE(bad.find("system/controlDict:3:28:"), std::string::npos) << bad;
+    EXPECT_NE(bad.find("'paddle' is not a wall region"), std::string::npos) << bad;
+    EXPECT_NE(bad.find("water bed wall"), std::string::npos) << bad;
+    const std::string distance = test::inputErrorOf(
+        [&]
+        {
+            functionObject::New(dictionary::parse("functions:\n  r: {type: runUp, wall: wall, gap: 0}\n", "c"),
+                                {dir, "0", l0, 2.1 * l0});
+        });
+    EXPECT_NE(distance.find("expected a length"), std::string::npos) << distance;
 }

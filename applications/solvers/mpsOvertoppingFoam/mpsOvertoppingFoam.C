@@ -240,6 +240,8 @@ int mpsSolver::run()
                   << " times; halo copies at the end: " << comm().sum(copies) << " over all ranks, the largest "
                   << comm().max(share) << " of a rank's own particles; phase times are the largest of the ranks'\n";
     }
+    for (const auto& f : functionObjects_)
+        if (const std::string line = f->summary(); !line.empty()) std::cout << line << "\n";
     statistics_.report(std::cout, index_ - startIndex_, total, fluid, elapsed(wallStart), projection_->solves(),
                        timers_.largestOver(comm()));
     return 0;

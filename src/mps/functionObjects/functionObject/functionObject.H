@@ -88,6 +88,9 @@ public:
     //- Path of the log file
     const std::filesystem::path& file() const { return path_; }
 
+    //- A line for the run summary (empty: none), e.g. the largest value of the run
+    virtual std::string summary() const { return {}; }
+
     //- Does it reduce its figures over the ranks of a parallel run?
     virtual bool distributed() const { return false; }
 
