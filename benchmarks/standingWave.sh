@@ -206,10 +206,16 @@ filter() { echo "s/^  viscosity: 1e-3 .*/  viscosity: $1/"; }
 noFilter='/^velocityFilter:/,/^  viscosity:/d'
 slipWalls='s/^  viscosity: 1e-3 .*/  viscosity: 1e-3\n  walls: slip/'
 zeroGradientWalls='s/^  viscosity: 1e-3 .*/  viscosity: 1e-3\n  walls: zeroGradient/'
+# The shifting out, the collisions (0.85 l0, restitution 0.2) alone
+noShift='/^regularisation:/,/^  collision:/c\
+regularisation:\
+  type: collision\
+  distance: 0.85\
+  restitution: 0.2'
 biLaplacian() { echo "s/^  viscosity: 1e-3 .*/  viscosity: ${1:-1e-3}\\n  power: 2/"; }
 for prefix in "" stillWater-; do
     a=$([ -z "$prefix" ] && echo 0.02 || echo 0)
-    for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0 -pairSum -negativePressureKept -defect0 -defect1 -defect2 -defect4 -pairSum-defect2 -standardDivergence -leastSquares -leastSquares-defect0 -filter1e-4 -filter3e-4 -filter2e-3 -filter3e-3 -noFilter -slipWalls -zeroGradientWalls -biLaplacian -biLaplacian1e-4 -biLaplacian3e-4 -beta0.90 -inward -shift0.05 -shift0.2; do
+    for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0 -pairSum -negativePressureKept -defect0 -defect1 -defect2 -defect4 -pairSum-defect2 -standardDivergence -leastSquares -leastSquares-defect0 -filter1e-4 -filter3e-4 -filter2e-3 -filter3e-3 -noFilter -slipWalls -zeroGradientWalls -biLaplacian -biLaplacian1e-4 -biLaplacian3e-4 -noShift -beta0.90 -inward -shift0.02 -shift0.05 -shift0.2; do
         for velocity in "" -correctVelocity; do
             solver=""
             case $option in
@@ -217,6 +223,7 @@ for prefix in "" stillWater-; do
                 -leastSquares) edit=$leastSquares solver=$gmres ;;
                 -filter*) edit=$(filter "${option#-filter}") ;;
                 -biLaplacian*) edit=$(biLaplacian "${option#-biLaplacian}") ;;
+                -noShift) edit=$noShift ;;
                 -noFilter) edit=$noFilter ;;
                 -slipWalls) edit=$slipWalls ;;
                 -zeroGradientWalls) edit=$zeroGradientWalls ;;
