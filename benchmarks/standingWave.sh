@@ -5,12 +5,13 @@
 # no damping zone) on the standard scheme (benchmarks/modules/standardScheme; variant waveFlumeTutorial:
 # the tutorial's own schemes), one option changed at a time, as benchmarks/waveDampingVariants.sh
 # does for the flume, but at a fifth of the cost (about 2 minutes a variant on one core). Prints, per
-# variant, the amplitude of the cos(k x) mode in each period (24 gauges, a least-squares fit at the
-# wave period) and the loss a period (the geometric mean of the five ratios of successive periods,
-# (a6/a1)^(1/5)), the kinetic energy at the end and the change of K + P since the start, also split
-# into the changes of the free-surface particles and of those below (the energy function object's
-# byClass): the tank has no wave maker, so any rise of the energy comes from the numerics
-# (doc/waves.md).
+# variant, the amplitude of the cos(k x) mode at t = 0 (as the gauges read the particle layout) and
+# in each period (24 gauges, a least-squares fit at the wave period), the loss a period (the
+# geometric mean of the five ratios of successive periods, (a6/a1)^(1/5)) and the same counted from
+# t = 0 to the middle of the sixth period ((a6/a(0))^(1/5.5)), first period included, the kinetic
+# energy at the end and the change of K + P since the start, also split into the changes of the
+# free-surface particles and of those below (the energy function object's byClass): the tank has
+# no wave maker, so any rise of the energy comes from the numerics (doc/waves.md).
 #     benchmarks/standingWave.sh [WORK_DIR=run/standingWave] [NAME...]
 set -euo pipefail
 project=$(cd "$(dirname "$0")/.." && pwd)
@@ -61,14 +62,18 @@ for n in range(int(t[-1] / T + 1e-9)):
     A = np.c_[np.cos(w * t[m]), np.sin(w * t[m]), np.ones(m.sum())]
     amplitudes.append(math.hypot(*np.linalg.lstsq(A, mode[m], rcond=None)[0][:2]))
 e = np.loadtxt(case + '/postProcessing/energy/0/energy.dat', comments='#')
-# Loss a period: the geometric mean of the ratios of successive periods' amplitudes
+# Loss a period: the geometric mean of the ratios of successive periods' amplitudes; and counted
+# from the amplitude the gauges read at t = 0 (the layout's), to the middle of the last period
 loss = 1 - (amplitudes[-1] / amplitudes[0]) ** (1 / (len(amplitudes) - 1)) if len(amplitudes) > 1 else float('nan')
-print('| %s | %s | %.1f %% | %.3f | %+.3f | %+.3f | %+.3f |'
-      % (name, ' | '.join('%.4f' % a for a in amplitudes), 100 * loss, e[-1, 1], e[-1, 4], e[-1, 5], e[-1, 6]))
+a0 = abs(mode[0])
+loss0 = 1 - (amplitudes[-1] / a0) ** (1 / (len(amplitudes) - 0.5)) if amplitudes and a0 > 0 else float('nan')
+print('| %s | %.4f | %s | %.1f %% | %.1f %% | %.3f | %+.3f | %+.3f | %+.3f |'
+      % (name, a0, ' | '.join('%.4f' % a for a in amplitudes), 100 * loss, 100 * loss0, e[-1, 1], e[-1, 4],
+         e[-1, 5], e[-1, 6]))
 PY
 }
 
-echo "| variant | mode amplitude [m], period 1 | 2 | 3 | 4 | 5 | 6 | loss a period | kinetic energy at 6 s [J/m] | K + P change [J/m] | at the surface | below it |"
+echo "| variant | mode amplitude at t = 0 [m] | period 1 | 2 | 3 | 4 | 5 | 6 | loss a period | from t = 0 | kinetic energy at 6 s [J/m] | K + P change [J/m] | at the surface | below it |"
 # want NAME: is the variant asked for (all when none is named)? Each name it is asked about is a
 # variant of the script; a name asked for that is none of them is an error at the end.
 variants=()
