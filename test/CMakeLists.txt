@@ -224,8 +224,8 @@ regression_test(waveFlume.waveHeight2.5L waveHeight ${runs}/waveFlume 3.03 7.0 1
 set_tests_properties(regression.waveFlume.waveHeight2.5L PROPERTIES FIXTURES_REQUIRED waveFlume)
 set_tests_properties(regression.waveFlume.run regression.waveFlume.waveHeight2L regression.waveFlume.waveHeight2.5L
   PROPERTIES LABELS "regression;validation")
-# A solitary wave on a flat bed (tutorials/solitaryWave, label `validation`, about 9 and 11 minutes
-# a run on one core): H/h = 0.3 and 0.1 in 0.2 m of water, the crest at every gauge from 1 m (past
+# A solitary wave on a flat bed (tutorials/solitaryWave, label `validation`, about 8 and 12 minutes
+# a run on one core alone, 25 with another run beside it): H/h = 0.3 and 0.1 in 0.2 m of water, the crest at every gauge from 1 m (past
 # the paddle's near field) to 5 m (20 depths on) within 3 % of the crest at 1 m, and the crest's
 # celerity over them within 2 % of sqrt(g (h + H)).
 tutorial_test(solitaryWave0.3 solitaryWave crest
@@ -236,6 +236,7 @@ tutorial_test(solitaryWave0.1 solitaryWave crest OVERRIDES waveProperties.waveHe
   --height-tolerance 0.03 --celerity-tolerance 0.02)
 set_tests_properties(regression.solitaryWave0.3.run regression.solitaryWave0.3.crest
   regression.solitaryWave0.1.run regression.solitaryWave0.1.crest PROPERTIES LABELS "regression;validation")
+set_tests_properties(regression.solitaryWave0.3.run regression.solitaryWave0.1.run PROPERTIES TIMEOUT 3600)
 # An irregular sea (tutorials/irregularWaveFlume, JONSWAP Hm0 = 0.03 m, Tp = 1 s, label `validation`):
 # over one repetition of the sea after the ramp, Hm0 at the gauge 1 m from the paddle and the
 # incident Hm0 of the reflection analysis within 10 % of the target.
