@@ -138,4 +138,17 @@ std::size_t particles::count(particleType t) const
     return static_cast<std::size_t>(std::count(type.begin(), type.begin() + std::ptrdiff_t(owned()), t));
 }
 
+std::int32_t particles::regionIndex(const std::string& name) const
+{
+    const auto it = std::find(regionNames.begin(), regionNames.end(), name);
+    return it == regionNames.end() ? -1 : std::int32_t(it - regionNames.begin());
+}
+
+std::string particles::regionList() const
+{
+    std::string names;
+    for (const std::string& n : regionNames) names += " " + n;
+    return names;
+}
+
 } // namespace mps

@@ -78,6 +78,11 @@ struct particles
     //- Number of particles of one kind among this rank's (halo copies not counted)
     std::size_t count(particleType t) const;
 
+    //- The index of region `name` among regionNames (-1 if there is none), and the names, each
+    //  after a space, for a message that lists them
+    std::int32_t regionIndex(const std::string& name) const;
+    std::string regionList() const;
+
     //- Every field of the particles `which` (core and registered), appended to out, for another
     //  rank; the rank that reads it has the same fields (the same case and models)
     void pack(const std::vector<std::int32_t>& which, parallel::byteBuffer& out) const;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <sstream>
 #include <vector>
@@ -68,11 +69,11 @@ runUp::point runUp::measure(const particles& p, int region, scalar l0, scalar di
         if (++size[r] > (body < 0 ? 0 : size[body])) body = r;
     }
     point highest;
-    if (body < 0) return highest;
-    for (std::size_t i = 0; i < n; ++i)
+    scalar top = -std::numeric_limits<scalar>::infinity();
+    for (std::size_t i = 0; body >= 0 && i < n; ++i)
     {
-        if (p.type[i] != particleType::fluid || root(parent, std::int32_t(i)) != body) continue;
-        if (!(p.position[i].y() > highest.y) && !std::isnan(highest.y)) continue;
+        if (p.type[i] != particleType::fluid || p.position[i].y() <= top || root(parent, std::int32_t(i)) != body)
+            continue;
         const bool onWall =
             std::any_of(list.neighbours(i).begin(), list.neighbours(i).end(),
                         [&](std::int32_t j)
@@ -80,26 +81,23 @@ runUp::point runUp::measure(const particles& p, int region, scalar l0, scalar di
                             return p.type[j] == particleType::wall && p.region[j] == region
                                    && (p.position[j] - p.position[i]).squaredNorm() < distance * distance;
                         });
-        if (onWall) highest = {p.position[i].x(), p.position[i].y()};
+        if (!onWall) continue;
+        top = p.position[i].y();
+        highest = {p.position[i].x(), top + 0.5 * l0};
     }
-    if (!std::isnan(highest.y)) highest.y += 0.5 * l0;
     return highest;
 }
 
 int runUp::regionOf(const particles& p)
 {
-    const auto found = std::find(p.regionNames.begin(), p.regionNames.end(), wall_);
-    const int region = int(found - p.regionNames.begin());
+    const std::int32_t region = p.regionIndex(wall_);
     bool isWall = false;
-    for (std::size_t i = 0; i < p.size() && found != p.regionNames.end() && !isWall; ++i)
+    for (std::size_t i = 0; i < p.size() && region >= 0 && !isWall; ++i)
         isWall = p.type[i] == particleType::wall && p.region[i] == region;
     if (!isWall)
-    {
-        std::string names;
-        for (const std::string& r : p.regionNames) names += " " + r;
         throw inputError(wallLocation_ + ": keyword 'wall': '" + wall_
-                         + "' is not a wall region of the particles (system/particleDict); the regions are:" + names);
-    }
+                         + "' is not a wall region of the particles (system/particleDict); the regions are:"
+                         + p.regionList());
     return region;
 }
 

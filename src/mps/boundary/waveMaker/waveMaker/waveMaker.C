@@ -35,14 +35,9 @@ std::unique_ptr<waveMaker> waveMaker::New(const dictionary& waveProperties, cons
 
 waveMaker::waveMaker(const dictionary& d, const context& c) : paddle_(d.get<std::string>("paddle"))
 {
-    const auto it = std::find(c.p.regionNames.begin(), c.p.regionNames.end(), paddle_);
-    if (it == c.p.regionNames.end())
-    {
-        std::string names;
-        for (const auto& n : c.p.regionNames) names += " " + n;
-        d.fail("paddle", "keyword 'paddle': no region '" + paddle_ + "' in the particles; regions:" + names);
-    }
-    region_ = std::int32_t(it - c.p.regionNames.begin());
+    region_ = c.p.regionIndex(paddle_);
+    if (region_ < 0)
+        d.fail("paddle", "keyword 'paddle': no region '" + paddle_ + "' in the particles; regions:" + c.p.regionList());
 }
 
 std::string waveMaker::description() const
