@@ -9,10 +9,10 @@
 # each (OMP_NUM_THREADS=1 unless set; doc/waves.md).
 #     benchmarks/flumeEnsemble.sh [WORK_DIR=run/flumeEnsemble] [MEMBERS=3] [FIRST_MEMBER=0] [SED] [T0=7] [T1=12]
 # SED, if given, edits each member's system/mpsSchemes: another scheme on the same flume, e.g.
-# '/^velocityFilter:/,/^  viscosity:/d' (no velocity filter: the tutorial of session 15), with
-# 's/^  divergence: corrected .*/  divergence: standard/' too (the tutorial until session 15).
+# '/^velocityFilter:/,/^  viscosity:/d' (no velocity filter), with
+# 's/^  divergence: corrected .*/  divergence: standard/' too (the standard divergence as well).
 # A member takes about 20 minutes on one core. FIRST_MEMBER skips the members before it (their
-# cases are kept in WORK_DIR and read again, whatever SED they were run with). Until session 17 the
+# cases are kept in WORK_DIR and read again, whatever SED they were run with). Formerly the
 # tutorial ran to 8 s with four gauges, and this script read [5, 8] s.
 set -euo pipefail
 project=$(cd "$(dirname "$0")/.." && pwd)

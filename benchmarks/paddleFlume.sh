@@ -10,8 +10,8 @@
 #             [2, 4] s: how much of the paddle's velocity and flux the water takes up
 #   l0=10mm-standardDivergence, l0=10mm-noFilter, l0=10mm-tau0.02
 #             the tutorial's spacing with the mixed source's MPS divergence in place of the
-#             corrected one and no velocity filter (the tutorial until session 15), without the
-#             velocity filter only (the tutorial of session 15), or a density feedback five times
+#             corrected one and no velocity filter (the earlier tutorial), without the
+#             velocity filter only, or a density feedback five times
 #             as strong (mixedTimeScale 0.02 s)
 #   l0=10mm[-standardDivergence]-tolerance0.8e-8, ...-tolerance1.25e-8
 #             members of an ensemble: the same physics to the PPE's tolerance

@@ -195,10 +195,10 @@ done
 # N defect corrections of the projection towards the divergence of the gradient (-defectN; -defect0
 # reports the divergence the projection leaves, and changes nothing; -pairSum-defectN with the pair
 # form, the negative adjoint of the source's divergence: towards an orthogonal projection), the mixed
-# source's MPS divergence in place of the corrected one (-standardDivergence: the tutorial until
-# session 15), the least-squares Laplacian in the PPE and the viscosity, solved by GMRES
+# source's MPS divergence in place of the corrected one (-standardDivergence: the earlier
+# tutorial), the least-squares Laplacian in the PPE and the viscosity, solved by GMRES
 # (-leastSquares; -leastSquares-defect0 with the report), the tutorial's velocity filter at another
-# nu_f [m^2/s] (-filterNU: -filter1e-4 ...), or without it (-noFilter: the tutorial until session 16),
+# nu_f [m^2/s] (-filterNU: -filter1e-4 ...), or without it (-noFilter),
 # or with the walls in its fit at the mirrored velocity (-slipWalls) or at the particle's own
 # (-zeroGradientWalls)
 emptyCell() { echo "s/^  beta: 0.97/  beta: 0.97\\n  dirichlet: emptyCell\\n  cellSize: $1/"; }
@@ -260,8 +260,8 @@ for prefix in "" stillWater-; do
 done
 # The same physics to the solver's tolerance: how far one run's loss a period is from another's
 # (the PPE tolerances of benchmarks/flumeEnsemble.sh's members)
-# (and of the tutorial's scheme with the MPS divergence in the mixed source, as until session 15)
-# (and without the velocity filter, as until session 16; -standardDivergence is without it too;
+# (and of the tutorial's scheme with the MPS divergence in the mixed source)
+# (and without the velocity filter; -standardDivergence is without it too;
 # and with the filter at another nu_f, or with slip walls)
 for scheme in "" -standardDivergence -noFilter -filter2e-3 -filter3e-3 -slipWalls -zeroGradientWalls; do
     case $scheme in

@@ -215,7 +215,7 @@ tutorial_test(squareDropletNoTension squareDroplet keepsSquare OVERRIDES mpsSche
 # default ./Alltest), the flume against linear wave-maker theory 2 and 2.5 wavelengths out: the
 # incident wave's height over the gauges within half a wavelength within 5 %, the period that fits
 # them best within 1 %, over the five waves of [7, 12] s (by linear theory, the ramp's front has
-# passed both gauges by 7 s). The period was asserted within 2 % until session 17; three runs of
+# passed both gauges by 7 s). The period was once asserted within 2 %; three runs of
 # the tutorial fit it within 0.15 % (doc/waves.md). The checker prints the one gauge's first
 # harmonic and zero up-crossing height too.
 tutorial_test(waveFlume waveFlume waveHeight2L

@@ -45,7 +45,7 @@ particles flume()
 
 } // namespace
 
-// k, H/S of piston and flap against ../shared/refdata/piston_wavemaker_transfer.csv (8 decimals).
+// k, H/S of piston and flap against test/data/piston_wavemaker_transfer.csv (8 decimals).
 TEST(waveTheory, matchesReferenceTable)
 {
     std::ifstream in(std::string(MPS_TEST_DATA_DIR) + "/piston_wavemaker_transfer.csv");

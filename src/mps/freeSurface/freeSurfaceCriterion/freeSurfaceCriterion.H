@@ -12,7 +12,7 @@ Description
         `dirichlet: emptyCell` a particle of delta0 keeps p = 0 only when one
         of the 8 auxiliary cells around it (freeSurface/auxiliaryCells) is
         empty, so that a hole in the water's bulk (n* low, no air beside) is
-        not a free surface [decision, doc/waves.md, session 14]. With `release`
+        not a free surface [decision, doc/waves.md]. With `release`
         above beta the test has hysteresis: a particle flagged in the last
         pressure step stays flagged until n* >= release n0, so that the flags
         do not flip at every step on particle-scale jitter of n* (measured: a
