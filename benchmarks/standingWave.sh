@@ -200,7 +200,8 @@ done
 # (-leastSquares; -leastSquares-defect0 with the report), the tutorial's velocity filter at another
 # nu_f [m^2/s] (-filterNU: -filter1e-4 ...), or without it (-noFilter),
 # or with the walls in its fit at the mirrored velocity (-slipWalls) or at the particle's own
-# (-zeroGradientWalls)
+# (-zeroGradientWalls), the mixed source's density feedback at another time scale tau [s]
+# (-mixedTimeScaleTAU: -mixedTimeScale1 ...)
 emptyCell() { echo "s/^  beta: 0.97/  beta: 0.97\\n  dirichlet: emptyCell\\n  cellSize: $1/"; }
 standardDivergence='s/^  divergence: corrected .*/  divergence: standard/'
 defect() { echo "s/^  clipNegativePressure: true/  defectCorrections: $1\\n  clipNegativePressure: true/"; }
@@ -220,7 +221,7 @@ regularisation:\
 biLaplacian() { echo "s/^  viscosity: 1e-3 .*/  viscosity: ${1:-1e-3}\\n  power: 2/"; }
 for prefix in "" stillWater-; do
     a=$([ -z "$prefix" ] && echo 0.02 || echo 0)
-    for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0 -pairSum -negativePressureKept -defect0 -defect1 -defect2 -defect4 -pairSum-defect2 -standardDivergence -leastSquares -leastSquares-defect0 -filter1e-4 -filter3e-4 -filter2e-3 -filter3e-3 -noFilter -slipWalls -zeroGradientWalls -biLaplacian -biLaplacian1e-4 -biLaplacian3e-4 -noShift -beta0.90 -inward -shift0.02 -shift0.05 -shift0.2; do
+    for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0 -pairSum -negativePressureKept -defect0 -defect1 -defect2 -defect4 -pairSum-defect2 -standardDivergence -leastSquares -leastSquares-defect0 -filter1e-4 -filter3e-4 -filter2e-3 -filter3e-3 -noFilter -slipWalls -zeroGradientWalls -biLaplacian -biLaplacian1e-4 -biLaplacian3e-4 -noShift -beta0.90 -inward -mixedTimeScale0.3 -mixedTimeScale1 -mixedTimeScale3 -shift0.02 -shift0.05 -shift0.2; do
         for velocity in "" -correctVelocity; do
             solver=""
             case $option in
@@ -234,6 +235,7 @@ for prefix in "" stillWater-; do
                 -zeroGradientWalls) edit=$zeroGradientWalls ;;
                 -beta0.90) edit="s/^  beta: 0.97/  beta: 0.90/" ;;
                 -inward) edit="s/^  surface: fixed /  surface: inward /" ;;
+                -mixedTimeScale*) edit="s/^  mixedTimeScale: 0.1 /  mixedTimeScale: ${option#-mixedTimeScale} /" ;;
                 -shift*) edit="s/^  coefficient: 0.1 /  coefficient: ${option#-shift} /" ;;
                 -leastSquares-defect*) edit="$leastSquares; $(defect "${option#-leastSquares-defect}")" solver=$gmres ;;
                 -release*) edit="s/^  beta: 0.97/  beta: 0.97\\n  release: ${option#-release}/" ;;

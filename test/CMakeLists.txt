@@ -237,6 +237,15 @@ tutorial_test(solitaryWave0.1 solitaryWave crest OVERRIDES waveProperties.waveHe
 set_tests_properties(regression.solitaryWave0.3.run regression.solitaryWave0.3.crest
   regression.solitaryWave0.1.run regression.solitaryWave0.1.crest PROPERTIES LABELS "regression;validation")
 set_tests_properties(regression.solitaryWave0.3.run regression.solitaryWave0.1.run PROPERTIES TIMEOUT 3600)
+# A solitary wave's run-up on a vertical wall in the laboratory (tutorials/solitaryRunup, the NOAA/NCTR
+# benchmark 3, case C: H/d = 0.70, it breaks on the slopes; label `validation`, about 25 minutes on
+# one core at its l0 = 0.02 m): the crest at the gauges of the flat part within 5 % of the measured
+# H/d, the run-up R on the wall within 15 % of the measured R.
+tutorial_test(solitaryRunupC solitaryRunup runUp
+  COMMAND /usr/bin/python3 ${tutorials}/solitaryRunup/runUp.py ${runs}/solitaryRunupC --tolerance 0.15
+  --height-tolerance 0.05)
+set_tests_properties(regression.solitaryRunupC.run regression.solitaryRunupC.runUp PROPERTIES LABELS "regression;validation")
+set_tests_properties(regression.solitaryRunupC.run PROPERTIES TIMEOUT 3600)
 # An irregular sea (tutorials/irregularWaveFlume, JONSWAP Hm0 = 0.03 m, Tp = 1 s, label `validation`):
 # over one repetition of the sea after the ramp, Hm0 at the gauge 1 m from the paddle and the
 # incident Hm0 of the reflection analysis within 10 % of the target.
