@@ -196,6 +196,50 @@ TEST(poissonSystem, mixedSourceTimeScale)
     EXPECT_NE(negative.find("expected a time > 0"), std::string::npos) << negative;
 }
 
+// With volumeTimeScale tau_V every interior particle's source gets g_V rho/dt^2 times the mean
+// number-density error of the interior fluid particles (g_V = dt / tau_V): the same at each, whatever
+// its own error; the free-surface particles' errors are left out of the mean.
+TEST(poissonSystem, mixedSourceVolumeTimeScale)
+{
+    const double l0 = 0.01, rho = 1000.0, dt = 1e-3;
+    const kernel::discretisation disc(l0, 2.1, 2.1, 3.1);
+    particles p = test::squareLattice(7, 7, l0);
+    double sum = 0.0;
+    int interior = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        p.freeSurface[i] = i % 7 == 0 || i % 7 == 6 || i / 7 == 0 || i / 7 == 6;
+        p.numberDensity[i] = disc.numberDensity.n0 * (p.freeSurface[i] ? 0.8 : 1.0 + 0.002 * (i % 5));
+        if (!p.freeSurface[i])
+        {
+            sum += p.numberDensity[i] / disc.numberDensity.n0 - 1.0;
+            ++interior;
+        }
+    }
+    const double mean = sum / interior;
+    neighbourList list;
+    list.build(p.position, disc.largestRadius());
+    ppeSources::mixed local(dictionary::parse("source: mixed\nmixedTimeScale: 1\n", "pressurePoisson"), disc);
+    ppeSources::mixed volume(
+        dictionary::parse("source: mixed\nmixedTimeScale: 1\nvolumeTimeScale: 0.1\n", "pressurePoisson"), disc);
+    local.prepare(p, list);
+    volume.prepare(p, list);
+    EXPECT_TRUE(local.distributed());
+    EXPECT_FALSE(volume.distributed()) << "the mean is over the whole water: serial only";
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (p.freeSurface[i]) continue;
+        const double added = volume.value(p, i, rho, dt) - local.value(p, i, rho, dt);
+        EXPECT_NEAR(added, 0.01 * rho / (dt * dt) * mean, 1e-9 * rho / (dt * dt)) << "particle " << i;
+    }
+    const std::string negative = test::inputErrorOf(
+        [&]
+        {
+            ppeSources::mixed(dictionary::parse("source: mixed\nvolumeTimeScale: 0\n", "pressurePoisson"), disc);
+        });
+    EXPECT_NE(negative.find("keyword 'volumeTimeScale': expected a time > 0"), std::string::npos) << negative;
+}
+
 // The higher-order source with error compensation (Khayyer & Gotoh 2009, 2011):
 // -(1 + |e|) rho/dt div + |dt div| rho/dt^2 e, e = (n* - n0)/n0, div = -(1/n0) Dn*/Dt.
 TEST(poissonSystem, higherOrderSource)

@@ -18,7 +18,7 @@ constexpr scalar conditionLimit = 0.1;
 mixed::mixed(const dictionary& dict, const kernel::discretisation& disc)
     : ppeSource(disc), weight_(dict.getOrDefault<double>("mixedWeight", 0.01)),
       timeScale_(dict.getOrDefault<double>("mixedTimeScale", 0.0)), gradientRadius_(disc.reGradient),
-      gradientN0_(disc.gradient.n0)
+      gradientN0_(disc.gradient.n0), volumeTimeScale_(dict.getOrDefault<double>("volumeTimeScale", 0.0))
 {
     if (!(weight_ >= 0.0 && weight_ <= 1.0))
         dict.fail("mixedWeight", "keyword 'mixedWeight': expected a value in [0, 1]");
@@ -30,6 +30,8 @@ mixed::mixed(const dictionary& dict, const kernel::discretisation& disc)
         if (!(timeScale_ > 0.0 && std::isfinite(timeScale_)))
             dict.fail("mixedTimeScale", "keyword 'mixedTimeScale': expected a time > 0 [s]");
     }
+    if (dict.found("volumeTimeScale") && !(volumeTimeScale_ > 0.0 && std::isfinite(volumeTimeScale_)))
+        dict.fail("volumeTimeScale", "keyword 'volumeTimeScale': expected a time > 0 [s]");
     const std::string divergence = dict.getOrDefault<std::string>("divergence", "standard");
     if (divergence != "standard" && divergence != "corrected")
         dict.fail("divergence", "keyword 'divergence': expected standard or corrected, not '" + divergence + "'");
@@ -39,6 +41,17 @@ mixed::mixed(const dictionary& dict, const kernel::discretisation& disc)
 void mixed::prepare(const particles& p, const neighbourList& list)
 {
     velocityDivergence(p, list, p.velocity, divergence_);
+    if (volumeTimeScale_ == 0.0) return;
+    // The free-surface particles' n* < n0 is the surface's geometry, not the water's volume
+    scalar sum = 0.0;
+    std::size_t interior = 0;
+    for (std::size_t i = 0; i < p.owned(); ++i)
+        if (p.type[i] == particleType::fluid && !p.freeSurface[i])
+        {
+            sum += densityError(p, i);
+            ++interior;
+        }
+    meanDensityError_ = interior ? sum / scalar(interior) : 0.0;
 }
 
 void mixed::velocityDivergence(const particles& p, const neighbourList& list, const std::vector<vector>& u,

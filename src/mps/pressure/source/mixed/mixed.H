@@ -12,6 +12,12 @@ Description
     number-density error the step corrects: either a constant (mixedWeight), so that the rate of
     the correction grows as the step shrinks, or dt / tau (mixedTimeScale tau), the same rate a
     second at any step (doc/waves.md).
+    With volumeTimeScale tau_V a second feedback acts on the mean number-density error of the
+    interior fluid particles, the same at every particle,
+        + g_V (rho / dt^2) <(n*_j - n0) / n0>,    g_V = min(dt / tau_V, 1):
+    it holds the water's volume with a weak local feedback (a long mixedTimeScale), which a steep
+    wave's strain does not work against (doc/steepWaves.md). Serial only so far (the mean is over
+    the whole water).
     Keeps water enclosed with no free surface at rest (doc/stability.md);
     experimental elsewhere (doc/userGuide.md).
 
@@ -21,6 +27,7 @@ Description
           mixedWeight: 0.01    # g, in [0, 1]; or
           mixedTimeScale: 0.1  # tau [s]: g = min(dt / tau, 1)
           divergence: standard # standard | corrected (exact for linear u on truncated stencils)
+          volumeTimeScale: 0.1 # tau_V [s], optional: the feedback on the mean density error
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -38,14 +45,16 @@ public:
     mixed(const dictionary& dict, const kernel::discretisation& disc);
 
     bool usesVelocity() const override { return true; }
-    bool distributed() const override { return true; }
+    bool distributed() const override { return volumeTimeScale_ == 0.0; }
     void prepare(const particles& p, const neighbourList& list) override;
     void velocityDivergence(const particles& p, const neighbourList& list, const std::vector<vector>& u,
                             std::vector<scalar>& result) const override;
     scalar value(const particles& p, std::size_t i, scalar rho, scalar dt) const override
     {
         const scalar g = weight(dt);
-        return -(1.0 - g) * rho / dt * divergence_[i] + g * rho / (dt * dt) * densityError(p, i);
+        const scalar b = -(1.0 - g) * rho / dt * divergence_[i] + g * rho / (dt * dt) * densityError(p, i);
+        if (volumeTimeScale_ == 0.0) return b;
+        return b + std::min(dt / volumeTimeScale_, scalar(1)) * rho / (dt * dt) * meanDensityError_;
     }
     //- g of a step of dt
     scalar weight(scalar dt) const { return timeScale_ > 0.0 ? std::min(dt / timeScale_, scalar(1)) : weight_; }
@@ -61,6 +70,10 @@ private:
     scalar gradientN0_;
     //- <div u*> of every particle [1/s]
     std::vector<scalar> divergence_;
+    //- tau_V [s] of the feedback on the mean density error; 0 without it
+    scalar volumeTimeScale_;
+    //- The mean (n* - n0) / n0 of the interior fluid particles
+    scalar meanDensityError_ = 0.0;
 };
 
 } // namespace mps::ppeSources
