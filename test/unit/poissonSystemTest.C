@@ -233,10 +233,7 @@ TEST(poissonSystem, mixedSourceVolumeTimeScale)
         EXPECT_NEAR(added, 0.01 * rho / (dt * dt) * mean, 1e-9 * rho / (dt * dt)) << "particle " << i;
     }
     const std::string negative = test::inputErrorOf(
-        [&]
-        {
-            ppeSources::mixed(dictionary::parse("source: mixed\nvolumeTimeScale: 0\n", "pressurePoisson"), disc);
-        });
+        [&] { ppeSources::mixed(dictionary::parse("source: mixed\nvolumeTimeScale: 0\n", "pressurePoisson"), disc); });
     EXPECT_NE(negative.find("keyword 'volumeTimeScale': expected a time > 0"), std::string::npos) << negative;
 }
 
