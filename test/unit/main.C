@@ -5,7 +5,7 @@
 
 int main(int argc, char* argv[])
 {
-    mps::pressure::parallelSession session(argc, argv);
+    mps::pressure::parallelSession mpi(argc, argv);
     ::testing::InitGoogleTest(&argc, argv);
     return RUN_ALL_TESTS();
 }

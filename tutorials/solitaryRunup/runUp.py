@@ -14,11 +14,17 @@ is a check (exit 1 if R, or the crest at a gauge of the flat part, is not within
 laboratory's).
 """
 import argparse
+import os
 import re
 import sys
 from pathlib import Path
 
 import numpy as np
+
+# The gauges' log as mpsWaveAnalysis reads it
+sys.path.insert(0, str(Path(os.environ.get("MPS_PROJECT_DIR", Path(__file__).resolve().parents[2]))
+                       / "applications" / "utilities" / "mpsWaveAnalysis"))
+from mpsWaveAnalysis import read_gauges  # noqa: E402
 
 DEPTH = 0.218          # d [m], still water on the flat bed
 FLAT_END = 15.04       # [m], the toe of the slopes
@@ -35,15 +41,11 @@ def laboratory_case(case):
     return found.group(1)
 
 
-def record(case, name, width):
-    """The rows of the first log called NAME under CASE/postProcessing with WIDTH columns, and its
-    last header line."""
-    for log in sorted(Path(case, "postProcessing").glob(f"*/*/{name}")):
-        header = [line for line in open(log) if line.startswith("#")]
-        data = np.loadtxt(log, comments="#", ndmin=2)
-        if width is None or data.shape[1] == width:
-            return data, header[-1] if header else ""
-    sys.exit(f"runUp.py: no {name} under {case}/postProcessing")
+def runup_record(case):
+    """The rows (time, y, x) of the runUp log under CASE/postProcessing."""
+    for log in sorted(Path(case, "postProcessing").glob("*/*/runUp.dat")):
+        return np.loadtxt(log, comments="#", ndmin=2)
+    sys.exit(f"runUp.py: no runUp.dat under {case}/postProcessing")
 
 
 def main():
@@ -57,14 +59,14 @@ def main():
     lab_height, lab_runup = LABORATORY[lab]
     failed = []
 
-    gauges, header = record(args.case, "surfaceHeight.dat", None)
-    positions = [float(v) for v in re.findall(r"x = ([-0-9.e+]+) m", header)]
-    if gauges.shape[1] != len(positions) + 1:
-        sys.exit("runUp.py: the gauges' header does not name their positions")
+    logs = sorted(Path(args.case, "postProcessing").glob("*/*/surfaceHeight.dat"))
+    if not logs:
+        sys.exit(f"runUp.py: no surfaceHeight.dat under {args.case}/postProcessing")
+    times, positions, heights = read_gauges(logs[0])
     print(f"case {lab}, still water d = {DEPTH} m; the laboratory measured H/d = {lab_height}")
     print("   x [m]   crest H/d   at t [s]   vs the laboratory's")
     for k, x in enumerate(positions):
-        eta = gauges[:, k + 1] - gauges[0, k + 1]
+        eta = heights[:, k] - heights[0, k]
         if not np.isfinite(eta).any():
             print(f"{x:8.2f}         dry")
             continue
@@ -72,13 +74,13 @@ def main():
         height = eta[i] / DEPTH
         if x <= FLAT_END:
             error = height / lab_height - 1.0
-            print(f"{x:8.2f}   {height:9.3f}   {gauges[i, 0]:8.3f}   {100 * error:+6.1f} %")
+            print(f"{x:8.2f}   {height:9.3f}   {times[i]:8.3f}   {100 * error:+6.1f} %")
             if args.height_tolerance is not None and abs(error) > args.height_tolerance:
                 failed.append(f"the crest at {x} m is {100 * error:+.1f} % from the laboratory's H/d")
         else:
-            print(f"{x:8.2f}   {height:9.3f}   {gauges[i, 0]:8.3f}")
+            print(f"{x:8.2f}   {height:9.3f}   {times[i]:8.3f}")
 
-    runup, _ = record(args.case, "runUp.dat", 3)
+    runup = runup_record(args.case)
     wet = np.isfinite(runup[:, 1])
     if not wet.any():
         sys.exit("runUp.py: no water reached the wall")

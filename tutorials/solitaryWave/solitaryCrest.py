@@ -19,24 +19,27 @@ celerity within F of sqrt(g (h + H)).
 """
 import argparse
 import math
+import os
 import re
 import sys
 from pathlib import Path
 
 import numpy as np
 
+# The gauges' log as mpsWaveAnalysis reads it
+sys.path.insert(0, str(Path(os.environ.get("MPS_PROJECT_DIR", Path(__file__).resolve().parents[2]))
+                       / "applications" / "utilities" / "mpsWaveAnalysis"))
+from mpsWaveAnalysis import read_gauges  # noqa: E402
+
 G = 9.81
 
 
 def gauge_record(case):
-    """Gauge positions, times and surface heights of the waveGauges logs of CASE (found by their
-    header, whatever the function object is called)."""
+    """Gauge positions, times and surface heights of the waveGauges log of CASE (found by its file
+    name, whatever the function object is called)."""
     for log in sorted(Path(case, "postProcessing").glob("*/*/surfaceHeight.dat")):
-        header = [line for line in open(log) if line.startswith("#")]
-        positions = [float(v) for v in re.findall(r"x = ([-0-9.e+]+) m", header[-1])] if header else []
-        data = np.loadtxt(log, comments="#", ndmin=2)
-        if positions and data.shape[1] == len(positions) + 1:
-            return np.array(positions), data[:, 0], data[:, 1:]
+        times, positions, heights = read_gauges(log)
+        return positions, times, heights
     sys.exit(f"solitaryCrest.py: no waveGauges record (surfaceHeight.dat) under {case}/postProcessing")
 
 

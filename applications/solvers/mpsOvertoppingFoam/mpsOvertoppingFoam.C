@@ -286,7 +286,7 @@ int main(int argc, char* argv[])
     }
 
     retainFreedMemory();
-    pressure::parallelSession session(argc, argv);
+    pressure::parallelSession mpi(argc, argv);
     const parallel::communicator world = parallel::communicator::world();
     if (world.parallel() && !parallel)
     {

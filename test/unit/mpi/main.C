@@ -7,7 +7,7 @@
 
 int main(int argc, char* argv[])
 {
-    mps::pressure::parallelSession session(argc, argv);
+    mps::pressure::parallelSession mpi(argc, argv);
     ::testing::InitGoogleTest(&argc, argv);
     const mps::parallel::communicator comm = mps::parallel::communicator::world();
     if (!comm.master())
