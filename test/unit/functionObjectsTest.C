@@ -155,6 +155,43 @@ TEST(pressureProbes, interpolatesALinearField)
     EXPECT_TRUE(std::isnan(functionObjects::pressureProbes::sample(p, vector(5, 5), 2.1 * l0)));
 }
 
+// A sensor's face: the mean over a segment along the wall. On a field linear along the face the
+// mean is the centre's value; on p = y^2 it is the centre's plus D^2/12, the segment's mean of
+// (y - yc)^2, up to the interpolation's own error. A bad face is named.
+TEST(pressureProbes, averagesOverTheSensorFace)
+{
+    const auto dir = std::filesystem::temp_directory_path() / "mpsFunctionObjectsTest.sensor";
+    std::filesystem::remove_all(dir);
+    const auto controlDict = dictionary::parse("functions:\n"
+                                               "  point: {type: pressureProbes, points: [[0.105, 0.105]]}\n"
+                                               "  face: {type: pressureProbes, points: [[0.105, 0.105]],\n"
+                                               "         sensor: {diameter: 0.08, tangent: [0, 2]}}\n",
+                                               "system/controlDict");
+    auto objects = functionObject::New(controlDict, {dir, "0", l0, 2.1 * l0});
+    ASSERT_EQ(objects.size(), 2u);
+    particles p = test::squareLattice(21, 21, l0);
+    for (std::size_t i = 0; i < p.size(); ++i) p.pressure[i] = 1000.0 * (0.2 - p.position[i].y());
+    for (auto& f : objects) f->execute(p, 0.0, 0.0);
+    EXPECT_NEAR(lastRow(dir / "postProcessing/point/0/p.dat")[1], 95.0, 1e-9);
+    EXPECT_NEAR(lastRow(dir / "postProcessing/face/0/p.dat")[1], 95.0, 1e-9);
+    for (std::size_t i = 0; i < p.size(); ++i) p.pressure[i] = 1e6 * std::pow(p.position[i].y() - 0.105, 2);
+    for (auto& f : objects) f->execute(p, 0.1, 0.1);
+    const double point = lastRow(dir / "postProcessing/point/0/p.dat")[1];
+    const double face = lastRow(dir / "postProcessing/face/0/p.dat")[1];
+    EXPECT_NEAR(face - point, 1e6 * 0.08 * 0.08 / 12.0, 0.05 * 1e6 * 0.08 * 0.08 / 12.0);
+
+    const std::string bad = test::inputErrorOf(
+        [&]
+        {
+            functionObject::New(dictionary::parse("functions:\n  f: {type: pressureProbes, points: [[0, 0]],\n"
+                                                  "      sensor: {diameter: 0, tangent: [0, 1]}}\n",
+                                                  "system/controlDict"),
+                                {dir, "0", l0, 2.1 * l0});
+        });
+    EXPECT_NE(bad.find("system/controlDict:3:"), std::string::npos) << bad;
+    EXPECT_NE(bad.find("diameter"), std::string::npos) << bad;
+}
+
 // Interior particles 1 % compressed, surface particles far below n0 (geometry, not compression):
 // the error is 1 % everywhere it is judged, and the volume N l0^2 n0 / <n*> is 1/1.01 of the start.
 // One particle fewer than at the start shows as 1/N less water.

@@ -1,5 +1,5 @@
 // mpsParticleGen's geometry: a closed polyline has solid at its closing corner like at its others;
-// a fluid region's initial velocity.
+// a fluid region's initial velocity; a curved surface laid by volume.
 #include "generation/particleGenerator/particleGenerator.H"
 #include "io/particleFile.H"
 
@@ -8,6 +8,8 @@
 #include <array>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
+#include <string>
 
 using namespace mps;
 
@@ -63,4 +65,49 @@ TEST(particleGenerator, fluidRegionStartsWithItsVelocity)
         const vector expected = p.position[i].x() < 0.06 ? vector(5, -1) : vector(0, 0);
         EXPECT_EQ(p.velocity[i], expected) << "particle " << i;
     }
+}
+
+// A standing wave's surface, 0.2 + a cos(k x) with a = 1.5 l0 over one wavelength: the rows cut the
+// cos(k x) mode of the water's height by about a fifth; laid by volume, the mode is the one asked
+// within 2 % and the water's volume the polygon's within half a particle. Its flat neighbour on a
+// lattice line is left as it is.
+TEST(particleGenerator, surfaceByVolumeKeepsACurvedSurfacesShape)
+{
+    const double l0 = 0.01, a = 0.015, L = 1.2, k = 2.0 * std::numbers::pi / L;
+    auto dict = [&](const std::string& surface)
+    {
+        std::string points = "[[0, 0], [1.2, 0]";
+        for (int s = 120; s >= 0; --s)
+        {
+            const double x = L * s / 120.0;
+            points += ", [" + std::to_string(x) + ", " + std::to_string(0.2 + a * std::cos(k * x)) + "]";
+        }
+        return "particleSpacing: 0.01\nfluid:\n  - {name: wave, type: polygon, surface: " + surface + ", points: "
+               + points + "]}\n  - {name: pool, type: box, surface: " + surface + ", min: [1.5, 0], max: [1.7, 0.2]}\n";
+    };
+    auto measure = [&](const particles& p, double& mode, double& volume, int& pool)
+    {
+        // The height of each column, as the wave gauges read it on a flat bed: its particles l0
+        mode = volume = 0.0;
+        pool = 0;
+        for (std::size_t i = 0; i < p.size(); ++i)
+        {
+            const double x = p.position[i].x();
+            if (x > L)
+            {
+                ++pool;
+                continue;
+            }
+            mode += l0 * l0 * std::cos(k * x) * 2.0 / L;
+            volume += l0 * l0;
+        }
+    };
+    double mode, volume;
+    int pool;
+    measure(generateFrom("lattice", dict("lattice")), mode, volume, pool);
+    EXPECT_LT(mode, 0.85 * a) << "the rows no longer cut the mode: the test has lost its point";
+    measure(generateFrom("volume", dict("volume")), mode, volume, pool);
+    EXPECT_NEAR(mode, a, 0.02 * a);
+    EXPECT_NEAR(volume, 0.2 * L, 0.5 * l0 * l0);
+    EXPECT_EQ(pool, 20 * 20);
 }

@@ -3,6 +3,8 @@
 #include "io/dictionary.H"
 #include "kernel/weight.H"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <sstream>
 #include <vector>
@@ -21,7 +23,24 @@ pressureProbes::pressureProbes(const std::string& name, const dictionary& d, con
     if (points_.empty()) d.fail("points", "keyword 'points': expected at least one point [m]");
     std::ostringstream header;
     header << "# Pressure [Pa] at the probes (kernel-weighted mean over fluid and wall particles within " << radius_
-           << " m)\n"
+           << " m";
+    if (d.found("sensor"))
+    {
+        const dictionary sensor = d.subDict("sensor");
+        const scalar diameter = sensor.get<scalar>("diameter");
+        vector tangent = sensor.get<vector>("tangent");
+        if (!(diameter > 0.0)) sensor.fail("diameter", "keyword 'diameter': expected the sensor's diameter > 0 [m]");
+        if (!(tangent.norm() > 0.0)) sensor.fail("tangent", "keyword 'tangent': expected a direction along the wall");
+        sensor.checkUnknownKeys();
+        tangent.normalize();
+        // The midpoints of n equal parts of the face, each l0/4 long or shorter
+        const int n = std::max(1, static_cast<int>(std::ceil(diameter / (0.25 * context.l0))));
+        for (int k = 0; k < n; ++k) faceOffsets_.push_back((-0.5 + (k + 0.5) / n) * diameter * tangent);
+        header << ", averaged over a sensor face " << diameter << " m across";
+    }
+    else
+        faceOffsets_.push_back(vector::Zero());
+    header << ")\n"
            << "# Time [s]";
     for (const vector& x : points_) header << "\tp(" << x.x() << " " << x.y() << ") [Pa]";
     header << "\n";
@@ -46,9 +65,24 @@ scalar pressureProbes::sample(const particles& p, const vector& x, scalar radius
     return sumW > 0.0 ? sumWp / sumW : std::numeric_limits<scalar>::quiet_NaN();
 }
 
+scalar pressureProbes::sampleFace(const particles& p, const vector& x) const
+{
+    // The mean of the samples that have a particle near; NaN if none has
+    scalar sum = 0.0;
+    int count = 0;
+    for (const vector& offset : faceOffsets_)
+    {
+        const scalar s = sample(p, x + offset, radius_, comm());
+        if (std::isnan(s)) continue;
+        sum += s;
+        ++count;
+    }
+    return count > 0 ? sum / count : std::numeric_limits<scalar>::quiet_NaN();
+}
+
 void pressureProbes::writeRow(std::ostream& os, const particles& p, scalar)
 {
-    for (const vector& x : points_) os << "\t" << sample(p, x, radius_, comm());
+    for (const vector& x : points_) os << "\t" << sampleFace(p, x);
 }
 
 } // namespace mps::functionObjects

@@ -89,7 +89,11 @@ particleGenerator::region particleGenerator::readRegion(const dictionary& d, boo
             r.solidSide = d.getChoice("solid", {"left", "right"}) == "left" ? 1 : -1;
         }
     }
-    if (!wall) r.velocity = d.getOrDefault<vector>("velocity", vector::Zero());
+    if (!wall)
+    {
+        r.velocity = d.getOrDefault<vector>("velocity", vector::Zero());
+        r.surfaceByVolume = d.getChoice("surface", {"lattice", "volume"}, "lattice") == "volume";
+    }
     d.checkUnknownKeys();
     return r;
 }
@@ -241,6 +245,61 @@ scalar particleGenerator::depth(const region& r, const vector& x)
     return best;
 }
 
+void particleGenerator::laySurfaceByVolume(std::vector<std::pair<vector, int>>& fluid, int regionIndex) const
+{
+    const region& r = fluid_[std::size_t(regionIndex)];
+    // The top particle of the region in each lattice column
+    std::map<long, std::size_t> top;
+    for (std::size_t k = 0; k < fluid.size(); ++k)
+    {
+        if (fluid[k].second != regionIndex) continue;
+        const long i = std::lround((fluid[k].first.x() - origin_.x()) / l0_ - 0.5);
+        const auto [it, added] = top.try_emplace(i, k);
+        if (!added && fluid[k].first.y() > fluid[it->second].first.y()) it->second = k;
+    }
+    auto occupied = [&](const vector& x)
+    {
+        for (const region& w : walls_)
+            if (depth(w, x) >= 0.0) return true;
+        for (const auto& [y, f] : fluid)
+            if ((y - x).norm() < 1e-6 * l0_) return true;
+        return false;
+    };
+    std::vector<std::size_t> removed;
+    scalar carried = 0.0; // rows of water the columns so far hold more than they have particles for
+    long previous = std::numeric_limits<long>::min();
+    for (const auto& [i, k] : top)
+    {
+        if (i != previous + 1) carried = 0.0; // a gap: the surface starts again
+        previous = i;
+        const vector x = fluid[k].first;
+        const vector above = x + vector(0.0, l0_);
+        if (occupied(above)) continue; // not a free surface here (a lid, another region)
+        // The surface on the column's centre line lies between x and the point above (the row rule
+        // put x in and that point out): find it by bisection.
+        scalar lo = x.y(), hi = above.y();
+        for (int it = 0; it < 50; ++it)
+        {
+            const scalar mid = 0.5 * (lo + hi);
+            (inside(r, vector(x.x(), mid)) ? lo : hi) = mid;
+        }
+        // The water above the top particle's cell, in rows: from -1/2 to +1/2
+        carried += (lo - (x.y() + 0.5 * l0_)) / l0_;
+        if (carried > 0.5)
+        {
+            fluid.emplace_back(above, regionIndex);
+            carried -= 1.0;
+        }
+        else if (carried < -0.5)
+        {
+            removed.push_back(k);
+            carried += 1.0;
+        }
+    }
+    std::sort(removed.rbegin(), removed.rend());
+    for (std::size_t k : removed) fluid.erase(fluid.begin() + std::ptrdiff_t(k));
+}
+
 particles particleGenerator::generate(particleFileInfo& info) const
 {
     // Bounding box of all shapes, padded by the wall thickness.
@@ -320,6 +379,10 @@ particles particleGenerator::generate(particleFileInfo& info) const
                 }
             }
         }
+    }
+    for (std::size_t f = 0; f < fluid_.size(); ++f)
+    {
+        if (fluid_[f].surfaceByVolume) laySurfaceByVolume(fluid, static_cast<int>(f));
     }
     // Fluid first, by region, so ids read naturally in ParaView.
     std::stable_sort(fluid.begin(), fluid.end(), [](const auto& a, const auto& b) { return a.second < b.second; });

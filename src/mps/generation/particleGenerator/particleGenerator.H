@@ -9,7 +9,19 @@ Description
     its first particle row l0/2 inside the wall and the first fluid row l0/2
     in the fluid.
 
-    Fluid regions are boxes, polygons or circles. Walls are solids: boxes,
+    Fluid regions are boxes, polygons or circles. A lattice point is fluid
+    when its centre is inside, so each column holds a whole number of rows: a
+    surface between two rows comes out a step of l0 high or low. With
+    `surface: volume` the region's top row is laid by volume instead: along
+    x, the part of a row each column's surface holds above its top particle
+    is carried to the next column (error diffusion), and a column gains or
+    loses its top particle when the carried volume passes half a particle.
+    The water over any few columns is then the region's to within half a
+    particle, so a curved surface keeps its shape (a cosine of 1.5 l0 keeps
+    its amplitude, which the rows cut by a fifth), at the price of a step of
+    l0 between some columns where the surface lies between rows.
+
+    Walls are solids: boxes,
     polygons, circles, or polylines traced along the wetted surface with the solid on one side.
     A lattice point inside a solid at depth d below its surface is a wall
     particle when d < wallLayers l0, a dummy particle when
@@ -28,6 +40,8 @@ Description
         fluid:
           - {name: waterColumn, type: box, min: [0, 0], max: [0.146, 0.292]}
           - {name: pond, type: polygon, points: [[0, 0], [1, 0], [1, 0.2]]}
+          - {name: wave, type: polygon, surface: volume,   # optional: lattice (default) | volume
+             points: [[0, 0], [1.2, 0], [1.2, 0.22], [0.6, 0.18], [0, 0.22]]}
           - {name: drop, type: circle, centre: [0.5, 0.5], radius: 0.05}
         walls:
           - {name: tank, type: polyline, solid: right,
@@ -72,6 +86,8 @@ private:
         vector velocity = vector::Zero();
         //- For polylines: +1 when the solid is on the left of the walking direction, -1 on the right
         int solidSide = 0;
+        //- For fluid: the top particle of each column laid by volume (surface: volume)
+        bool surfaceByVolume = false;
     };
 
     static region readRegion(const dictionary& d, bool wall);
@@ -84,6 +100,8 @@ private:
     static bool inside(const region& r, const vector& x);
     //- Depth of x below the surface of a solid, or a negative value if not in it
     static scalar depth(const region& r, const vector& x);
+    //- Lay the top of a surface-by-volume region's columns so that their water follows its surface
+    void laySurfaceByVolume(std::vector<std::pair<vector, int>>& fluid, int regionIndex) const;
 
     scalar l0_ = 0.0;
     vector origin_ = vector::Zero();
