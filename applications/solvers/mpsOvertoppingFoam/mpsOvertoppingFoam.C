@@ -22,6 +22,8 @@ Usage
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -68,6 +70,37 @@ void sayError(const std::string& message)
 double elapsed(std::chrono::steady_clock::time_point start)
 {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+//- A wall-clock duration as "1 h 05 min", "4 min 10 s" or "35 s"
+std::string duration(double seconds)
+{
+    const long s = std::lround(seconds);
+    char text[32];
+    if (s >= 3600)
+        std::snprintf(text, sizeof text, "%ld h %02ld min", s / 3600, (s % 3600) / 60);
+    else if (s >= 60)
+        std::snprintf(text, sizeof text, "%ld min %02ld s", s / 60, s % 60);
+    else
+        std::snprintf(text, sizeof text, "%ld s", s);
+    return text;
+}
+
+//- How far the run is and when it ends, at the rate of simulated time to wall time so far:
+//  "  (37 % of the run, about 4 min 10 s to go: ends about 06:52)"
+std::string progress(scalar startTime, scalar time, scalar endTime, double wallSeconds)
+{
+    if (!(endTime > startTime) || !(time > startTime) || !(wallSeconds > 0.0)) return "";
+    const double done = std::clamp(double((time - startTime) / (endTime - startTime)), 0.0, 1.0);
+    const double toGo = wallSeconds * (1.0 - done) / done;
+    const std::time_t end = std::chrono::system_clock::to_time_t(std::chrono::system_clock::now()
+                                                                 + std::chrono::seconds(std::lround(toGo)));
+    char clock[32];
+    std::strftime(clock, sizeof clock, toGo < 12 * 3600 ? "%H:%M" : "%a %d %b %H:%M", std::localtime(&end));
+    std::ostringstream s;
+    s << "  (" << std::lround(100.0 * done) << " % of the run, about " << duration(toGo) << " to go: ends about "
+      << clock << ")";
+    return s.str();
 }
 
 } // namespace
@@ -132,6 +165,7 @@ int mpsSolver::run()
 {
     const auto wallStart = std::chrono::steady_clock::now();
     const double cpuStart = double(std::clock()) / CLOCKS_PER_SEC;
+    const scalar startTime = time_;
     // A fresh start sorts; a restart keeps the order it was written in, which is the order an
     // uninterrupted run has at that step, so that the two go on identically.
     updateNeighbours(index_ == 0, true);
@@ -222,8 +256,13 @@ int mpsSolver::run()
         const timeControl::stepEnd end = control_.afterStep(time_, deltaT_, index_);
         if (end.write) writeFields();
         stop = end.stop;
+        const double wall = elapsed(wallStart);
         std::cout << "ExecutionTime = " << double(std::clock()) / CLOCKS_PER_SEC - cpuStart
-                  << " s  ClockTime = " << std::round(elapsed(wallStart)) << " s\n\n";
+                  << " s  ClockTime = " << std::round(wall) << " s"
+                  << (control_.stopAt == timeControl::stopAtType::endTime && !stop
+                          ? progress(startTime, time_, control_.endTime, wall)
+                          : "")
+                  << "\n\n";
     }
 
     std::cout << "End\n\n";
