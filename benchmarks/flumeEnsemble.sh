@@ -22,6 +22,7 @@ first=${3:-0}
 schemeEdit=${4:-}
 t0=${5:-7}; t1=${6:-12}
 . "$project/etc/bashrc"
+. "$project/etc/setEntries"   # expandScheme: the scheme written out, for the variants' seds
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
 tolerances=(1e-8 0.8e-8 1.25e-8 0.64e-8 1.5625e-8)
 [ "$members" -le ${#tolerances[@]} ] || { echo "flumeEnsemble: at most ${#tolerances[@]} members" >&2; exit 1; }
@@ -33,6 +34,7 @@ member()  # INDEX: a fresh copy of the tutorial with the member's tolerance, run
     local dir="$work/member$1"
     rm -rf "$dir"; mkdir -p "$work"
     cp -r "$project/tutorials/waveFlume" "$dir"
+    expandScheme "$dir" || exit 1
     (cd "$dir" && ./Allclean > /dev/null)   # not the results of a run in the tutorial itself
     sed -i "s/^    tolerance: .*/    tolerance: ${tolerances[$1]}/" "$dir/system/mpsSolution"
     [ -z "$schemeEdit" ] || sed -i "$schemeEdit" "$dir/system/mpsSchemes"

@@ -20,11 +20,13 @@ set -euo pipefail
 project=$(cd "$(dirname "$0")/.." && pwd)
 work=${1:-run/paddleFlume}; shift || true
 . "$project/etc/bashrc"
+. "$project/etc/setEntries"   # expandScheme: the scheme written out, for the variants' seds
 
 variant()  # NAME SED_ON_particleDict SED_ON_controlDict [SED_ON_mpsSchemes [SED_ON_mpsSolution]]
 {
     local dir="$work/$1"
     rm -rf "$dir"; mkdir -p "$work"; cp -r "$project/tutorials/waveFlume" "$dir"
+    expandScheme "$dir" || exit 1
     (cd "$dir" && ./Allclean > /dev/null)
     sed -i 's/max: \[5.5, 0.2\]/max: [3.2, 0.2]/; s/\[5.5, 0\], \[5.5, 0.4\]/[3.2, 0], [3.2, 0.4]/;
             s/max: \[5.6, 1.0\]/max: [3.3, 1.0]/' "$dir/system/particleDict"

@@ -5,7 +5,8 @@
 # no damping zone) on the standard scheme (benchmarks/modules/standardScheme; variant waveFlumeTutorial:
 # the tutorial's own schemes), one option changed at a time, as benchmarks/waveDampingVariants.sh
 # does for the flume, but at a fifth of the cost (about 2 minutes a variant on one core). Prints, per
-# variant, the amplitude of the cos(k x) mode at t = 0 (as the gauges read the particle layout) and
+# variant, the amplitude of the cos(k x) mode at t = 0 (as the gauges read the particle layout, laid
+# by volume: `surface: volume` in system/particleDict) and
 # in each period (24 gauges, a least-squares fit at the wave period), the loss a period (the
 # geometric mean of the five ratios of successive periods, (a6/a1)^(1/5)) and the same counted from
 # t = 0 to the middle of the sixth period ((a6/a(0))^(1/5.5)), first period included, the kinetic
@@ -13,15 +14,20 @@
 # free-surface particles and of those below (the energy function object's byClass): the tank has
 # no wave maker, so any rise of the energy comes from the numerics (doc/waves.md).
 #     benchmarks/standingWave.sh [WORK_DIR=run/standingWave] [NAME...]
+# With STANDING_WAVE_CHECK="MODE LOSS" it is also a check (the validation test
+# regression.standingWave): exit 1 if a variant's mode at t = 0 is further than MODE (a fraction)
+# from the amplitude asked, or it loses more than LOSS a period counted from t = 0.
 set -euo pipefail
 project=$(cd "$(dirname "$0")/.." && pwd)
 work=${1:-run/standingWave}; shift || true
 . "$project/etc/bashrc"
+. "$project/etc/setEntries"   # expandScheme: the scheme written out, for the variants' seds
 
 variant()  # NAME AMPLITUDE SED_ON_mpsSchemes SED_ON_controlDict [SED_ON_mpsSolution]
 {
     local dir="$work/$1"
     rm -rf "$dir"; mkdir -p "$work"; cp -r "$project/tutorials/waveFlume" "$dir"
+    expandScheme "$dir" || exit 1
     # The standard scheme unless the variant keeps the tutorial's own (doc/waves.md)
     [[ "$1" == *waveFlumeTutorial* ]] || cp "$project/benchmarks/modules/standardScheme/system/mpsSchemes" "$dir/system/"
     rm -rf "$dir/constant/waveProperties" "$dir"/[0-9]* "$dir/postProcessing" "$dir"/log.*
@@ -34,7 +40,7 @@ open(path, 'w').write(f'''# A closed tank one wavelength long, its surface at 0.
 particleSpacing: 0.01
 origin: [0, 0]
 fluid:
-  - {{name: water, type: polygon, points: [[0, 0], [1.2, 0], {surface}]}}
+  - {{name: water, type: polygon, surface: volume, points: [[0, 0], [1.2, 0], {surface}]}}
 walls:
   - {{name: tank, type: polyline, solid: right, points: [[0, 0.4], [0, 0], [1.2, 0], [1.2, 0.4]]}}
 domain: {{min: [-0.1, -0.1], max: [1.3, 0.8]}}
@@ -49,9 +55,9 @@ PY
     [ -z "$4" ] || sed -i "$4" "$dir/system/controlDict"
     [ -z "${5:-}" ] || sed -i "$5" "$dir/system/mpsSolution"
     (cd "$dir" && ./Allrun > /dev/null) || echo "== $1: the run failed (see $dir/log.*)"
-    /usr/bin/python3 - "$dir" "$1" <<'PY'
+    /usr/bin/python3 - "$dir" "$1" "$2" "${STANDING_WAVE_CHECK:-}" <<'PY' || failed=1
 import sys, math, numpy as np
-case, name = sys.argv[1], sys.argv[2]
+case, name, asked, check = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4].split()
 k = 2 * math.pi / 1.2; w = math.sqrt(9.81 * k * math.tanh(k * 0.2)); T = 2 * math.pi / w
 x = 0.025 + 0.05 * np.arange(24)
 g = np.loadtxt(case + '/postProcessing/gauges/0/surfaceHeight.dat', comments='#')
@@ -70,6 +76,16 @@ loss0 = 1 - (amplitudes[-1] / a0) ** (1 / (len(amplitudes) - 0.5)) if amplitudes
 print('| %s | %.4f | %s | %.1f %% | %.1f %% | %.3f | %+.3f | %+.3f | %+.3f |'
       % (name, a0, ' | '.join('%.4f' % a for a in amplitudes), 100 * loss, 100 * loss0, e[-1, 1], e[-1, 4],
          e[-1, 5], e[-1, 6]))
+if check and asked > 0:
+    mode_tolerance, loss_tolerance = map(float, check)
+    failed = []
+    if abs(a0 / asked - 1) > mode_tolerance:
+        failed.append('the mode at t = 0 is %.4f m, %+.1f %% from the %.4f m asked' % (a0, 100 * (a0 / asked - 1), asked))
+    if not loss0 <= loss_tolerance:
+        failed.append('it loses %.1f %% a period from t = 0' % (100 * loss0))
+    for message in failed:
+        print('%s: %s: not within the tolerance' % (name, message))
+    sys.exit(1 if failed else 0)
 PY
 }
 
@@ -77,11 +93,14 @@ echo "| variant | mode amplitude at t = 0 [m] | period 1 | 2 | 3 | 4 | 5 | 6 | l
 # want NAME: is the variant asked for (all when none is named)? Each name it is asked about is a
 # variant of the script; a name asked for that is none of them is an error at the end.
 variants=()
+failed=0
 want() { variants+=("$1"); [ ${#names[@]} -eq 0 ] || [[ " ${names[*]} " == *" $1 "* ]]; }
 names=("$@")
 # standard: the standard scheme (tutorials/waveFlume before the wave scheme); waveFlumeTutorial: the tutorial as it is
 want standard && variant standard 0.02 "" ""
 want waveFlumeTutorial && variant waveFlumeTutorial 0.02 "" ""
+# The same at 1.5 l0, where the rows of a lattice would cut the mode by a fifth
+want waveFlumeTutorial-a0.015 && variant waveFlumeTutorial-a0.015 0.015 "" ""
 want stillWater && variant stillWater 0 "" ""
 want maxDeltaT5e-4 && variant maxDeltaT5e-4 0.02 "" 's/^maxDeltaT:.*/maxDeltaT: 5e-4/'
 want maxDeltaT2.5e-4 && variant maxDeltaT2.5e-4 0.02 "" 's/^maxDeltaT:.*/maxDeltaT: 2.5e-4/'
@@ -289,4 +308,4 @@ done
 for n in "${names[@]}"; do
     [[ " ${variants[*]} " == *" $n "* ]] || { echo "$(basename "$0"): no variant '$n' (the names are in the script)" >&2; exit 1; }
 done
-exit 0
+exit $failed

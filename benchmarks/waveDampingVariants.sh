@@ -10,11 +10,13 @@ set -euo pipefail
 project=$(cd "$(dirname "$0")/.." && pwd)
 work=${1:-run/waveDampingVariants}; shift || true
 . "$project/etc/bashrc"
+. "$project/etc/setEntries"   # expandScheme: the scheme written out, for the variants' seds
 
 variant()  # NAME SED_ON_mpsSchemes SED_ON_controlDict SED_ON_particleDict
 {
     local dir="$work/$1"
     rm -rf "$dir"; mkdir -p "$work"; cp -r "$project/tutorials/waveFlume" "$dir"
+    expandScheme "$dir" || exit 1
     # The standard scheme unless the variant keeps the tutorial's own (doc/waves.md)
     [ "$1" = waveFlumeTutorial ] || cp "$project/benchmarks/modules/standardScheme/system/mpsSchemes" "$dir/system/"
     sed -i 's/max: \[5.5, 0.2\]/max: [3.2, 0.2]/; s/\[5.5, 0\], \[5.5, 0.4\]/[3.2, 0], [3.2, 0.4]/;

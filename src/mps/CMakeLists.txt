@@ -74,6 +74,10 @@ if(OpenMP_CXX_FOUND)
   target_link_libraries(mpsCore PUBLIC OpenMP::OpenMP_CXX)
 endif()
 
+# The scheme presets (etc/schemes) where MPS_PROJECT_DIR does not say where the project is
+set_source_files_properties(io/dictionary.C PROPERTIES COMPILE_DEFINITIONS
+  "MPS_DEFAULT_PROJECT_DIR=\"${PROJECT_SOURCE_DIR}\"")
+
 # Models register themselves in their family's run-time selection table from static objects
 # that nothing else references (io/runTimeSelectionTable.H): every target links the whole of
 # mpsCore, through mps::core, so that the linker drops none of them.

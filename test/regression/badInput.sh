@@ -38,6 +38,11 @@ expectError system/mpsSolution 's/type: MueLu/type: ILU/' "system/mpsSolution:[0
 expectError constant/transportProperties 's/^rho:.*/rho: -1/' "constant/transportProperties:[0-9]+:[0-9]+: .*rho"
 expectError constant/g 's/.*//' "constant/g"
 expectError system/mpsSchemes delete "system/mpsSchemes: cannot open"
+# A scheme preset: a name that is none, and a mistake in an entry that overrides the preset's
+expectError system/mpsSchemes 's/^radii:/scheme: wavy\nradii:/' \
+    "system/mpsSchemes:[0-9]+:9: keyword 'scheme': unknown scheme 'wavy'; did you mean 'wave'\? valid: \(standard wave\)"
+expectError system/mpsSchemes 's/^.*$//; 1s/^$/scheme: wave\nvelocityFilter:\n  viscosity: much/' \
+    "system/mpsSchemes:3:14: keyword 'viscosity': expected a number, found 'much'"
 # A key given twice: an error naming both places (a parser alone takes one of them silently).
 expectError system/mpsSchemes 's/^  beta: 0.97.*/  beta: 0.97\n  beta: 0.9/' \
     "system/mpsSchemes:[0-9]+:3: keyword 'beta' given twice in sub-dictionary 'freeSurface' of system/mpsSchemes: first at system/mpsSchemes:[0-9]+:3"

@@ -61,6 +61,7 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir, bool parallel) : case
 
     // Method.
     const dictionary schemes = dictionary::read(caseDir_, "system/mpsSchemes");
+    std::cout << schemes.presetReport();
     disc_ = kernel::discretisation::read(schemes, info_.particleSpacing);
     laplacian_ = laplacianModel::New(schemes, disc_);
     const dictionary fs = schemes.subDictOrEmpty("freeSurface");

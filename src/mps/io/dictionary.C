@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -103,6 +104,23 @@ void checkDuplicateKeys(const std::string& file, const YAML::Node& node, const s
         for (std::size_t k = 0; k < node.size(); ++k)
             checkDuplicateKeys(file, node[k], path + "[" + std::to_string(k) + "]");
     }
+}
+
+std::string sortedList(std::vector<std::string> words)
+{
+    std::sort(words.begin(), words.end());
+    std::string list;
+    for (const auto& w : words) list += (list.empty() ? "" : " ") + w;
+    return list;
+}
+
+//- A value as the log writes it: a scalar as it is, a list in flow style
+std::string valueText(const YAML::Node& n)
+{
+    if (n.IsScalar()) return n.Scalar();
+    YAML::Emitter out;
+    out << YAML::Flow << n;
+    return out.c_str();
 }
 
 } // namespace
@@ -212,6 +230,12 @@ dictionary dictionary::parse(const std::string& text, const std::string& display
     return dictionary(file, root, "");
 }
 
+std::filesystem::path dictionary::presetDirectory()
+{
+    const char* project = std::getenv("MPS_PROJECT_DIR");
+    return std::filesystem::path(project && *project ? project : MPS_DEFAULT_PROJECT_DIR) / "etc" / "schemes";
+}
+
 dictionary dictionary::read(const std::filesystem::path& caseDir, const std::string& relativePath)
 {
     const std::filesystem::path full = caseDir / relativePath;
@@ -223,10 +247,40 @@ dictionary dictionary::read(const std::filesystem::path& caseDir, const std::str
     }
     std::stringstream text;
     text << in.rdbuf();
-    return parse(text.str(), relativePath);
+    dictionary d = parse(text.str(), relativePath);
+    if (!d.ownFound("scheme")) return d;
+
+    // The preset the case names, under the case's own entries
+    const std::string name = d.get<std::string>("scheme");
+    std::vector<std::string> valid;
+    if (std::filesystem::is_directory(presetDirectory()))
+        for (const auto& entry : std::filesystem::directory_iterator(presetDirectory()))
+            if (entry.is_regular_file()) valid.push_back(entry.path().filename().string());
+    if (std::find(valid.begin(), valid.end(), name) == valid.end())
+    {
+        d.fail("scheme", "keyword 'scheme': unknown scheme '" + name + "'"
+                             + (valid.empty() ? "; no presets in etc/schemes of the project"
+                                              : "; did you mean '" + nearest(name, valid) + "'? valid: ("
+                                                    + sortedList(valid) + ")"));
+    }
+    std::ifstream presetFile(presetDirectory() / name);
+    std::stringstream presetText;
+    presetText << presetFile.rdbuf();
+    const dictionary preset = parse(presetText.str(), "etc/schemes/" + name);
+    if (preset.ownFound("scheme")) preset.fail("scheme", "keyword 'scheme': a preset names no other preset");
+    d.layOver(preset);
+    d.presetName_ = name;
+    return d;
 }
 
-bool dictionary::found(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined(); }
+void dictionary::layOver(const dictionary& presetLayer)
+{
+    preset_ = std::make_shared<dictionary>(presetLayer);
+    preset_->known_ = known_;
+    preset_->defaults_ = defaults_;
+}
+
+bool dictionary::found(const std::string& key) const { return ownFound(key) || (preset_ && preset_->found(key)); }
 
 YAML::Node dictionary::valueNode(const std::string& key) const
 {
@@ -247,6 +301,7 @@ std::string dictionary::where() const { return markText(file_->name, node_.Mark(
 
 std::string dictionary::where(const std::string& key) const
 {
+    if (const dictionary* p = preset(key)) return p->where(key);
     if (node_.IsMap())
     {
         for (auto it = node_.begin(); it != node_.end(); ++it)
@@ -269,6 +324,11 @@ void dictionary::fail(const std::string& message) const { throw inputError(where
 
 template <class T> T dictionary::get(const std::string& key) const
 {
+    if (const dictionary* p = preset(key))
+    {
+        allow(key);
+        return p->get<T>(key);
+    }
     const YAML::Node n = valueNode(key);
     if constexpr (std::is_same_v<T, vector>)
     {
@@ -347,19 +407,13 @@ template vector dictionary::get<vector>(const std::string&) const;
 template std::vector<vector> dictionary::get<std::vector<vector>>(const std::string&) const;
 template std::vector<double> dictionary::get<std::vector<double>>(const std::string&) const;
 
-namespace
-{
-std::string sortedList(std::vector<std::string> words)
-{
-    std::sort(words.begin(), words.end());
-    std::string list;
-    for (const auto& w : words) list += (list.empty() ? "" : " ") + w;
-    return list;
-}
-} // namespace
-
 std::vector<std::string> dictionary::getWords(const std::string& key) const
 {
+    if (const dictionary* p = preset(key))
+    {
+        allow(key);
+        return p->getWords(key);
+    }
     const YAML::Node n = valueNode(key);
     if (!n.IsSequence()) fail(key, "keyword '" + key + "': expected a list of words, found " + foundText(n));
     std::vector<std::string> words;
@@ -375,7 +429,8 @@ std::vector<std::string> dictionary::getWords(const std::string& key) const
 
 std::string dictionary::whereEntry(const std::string& key, std::size_t k) const
 {
-    const YAML::Node n = found(key) ? node_[key] : YAML::Node();
+    if (const dictionary* p = preset(key)) return p->whereEntry(key, k);
+    const YAML::Node n = ownFound(key) ? node_[key] : YAML::Node();
     if (n.IsSequence() && k < n.size()) return markText(file_->name, n[k].Mark());
     return where(key);
 }
@@ -414,12 +469,27 @@ std::string dictionary::getChoice(const std::string& key, const std::vector<std:
 
 dictionary dictionary::subDict(const std::string& key) const
 {
+    if (const dictionary* p = preset(key))
+    {
+        allow(key);
+        return p->subDict(key);
+    }
     const YAML::Node n = valueNode(key);
     if (!n.IsMap())
     {
         fail(key, "keyword '" + key + "': expected a dictionary, found " + foundText(n));
     }
-    return dictionary(file_, n, path_.empty() ? key : path_ + "." + key);
+    dictionary sub(file_, n, path_.empty() ? key : path_ + "." + key);
+    if (preset_ && preset_->found(key) && preset_->node_[key].IsMap())
+    {
+        // Merged entry by entry, unless the case chose another model than the preset's
+        const YAML::Node& own = n;
+        const YAML::Node& theirs = preset_->node_[key];
+        const bool otherModel = own["type"].IsDefined() && theirs["type"].IsDefined()
+                                && valueText(own["type"]) != valueText(theirs["type"]);
+        if (!otherModel) sub.layOver(preset_->subDict(key));
+    }
+    return sub;
 }
 
 dictionary dictionary::subDictOrEmpty(const std::string& key) const
@@ -439,11 +509,19 @@ std::vector<std::string> dictionary::keys() const
     {
         result.push_back(it->first.Scalar());
     }
+    if (preset_)
+        for (const std::string& key : preset_->keys())
+            if (!ownFound(key)) result.push_back(key);
     return result;
 }
 
 std::vector<dictionary> dictionary::getList(const std::string& key) const
 {
+    if (const dictionary* p = preset(key))
+    {
+        allow(key);
+        return p->getList(key);
+    }
     const YAML::Node n = valueNode(key);
     if (!n.IsSequence())
     {
@@ -471,6 +549,7 @@ void dictionary::rejectRenamed(const std::string& oldKey, const std::string& how
 void dictionary::allowAll() const
 {
     for (auto it = node_.begin(); it != node_.end(); ++it) allow(it->first.Scalar());
+    if (preset_) preset_->allowAll();
 }
 
 void dictionary::checkUnknownKeys() const
@@ -491,6 +570,66 @@ void dictionary::checkUnknownKeys() const
             throw inputError(markText(file_->name, it->first.Mark()) + ": " + message);
         }
     }
+    if (preset_) preset_->checkUnknownKeys();
+}
+
+namespace
+{
+//- The preset's entries under path as the case runs them, then the case's own additions
+void reportEntries(std::ostream& os, const YAML::Node& preset, const YAML::Node& own, const std::string& path)
+{
+    for (auto it = preset.begin(); it != preset.end(); ++it)
+    {
+        const std::string key = it->first.Scalar();
+        const std::string name = path.empty() ? key : path + "." + key;
+        const YAML::Node& theirs = it->second;
+        // (a key a map lacks gives a node that is neither defined nor safe to ask for its type)
+        const bool caseHasIt = own.IsMap() && own[key].IsDefined();
+        const YAML::Node mine = caseHasIt ? own[key] : YAML::Node();
+        if (theirs.IsMap())
+        {
+            const bool otherModel = mine.IsMap() && mine["type"].IsDefined() && theirs["type"].IsDefined()
+                                    && valueText(mine["type"]) != valueText(theirs["type"]);
+            if (otherModel)
+            {
+                os << "    " << name << ": the case's own (type " << valueText(mine["type"])
+                   << "), in place of the scheme's (type " << valueText(theirs["type"]) << "):\n";
+                for (auto sub = mine.begin(); sub != mine.end(); ++sub)
+                    os << "    " << name << "." << sub->first.Scalar() << " " << valueText(sub->second) << "\n";
+            }
+            else
+                reportEntries(os, theirs, mine.IsMap() ? mine : YAML::Node(YAML::NodeType::Map), name);
+            continue;
+        }
+        if (caseHasIt && !mine.IsMap() && valueText(mine) != valueText(theirs))
+            os << "    " << name << " " << valueText(mine) << " (the case's; the scheme's " << valueText(theirs)
+               << ")\n";
+        else
+            os << "    " << name << " " << valueText(theirs) << "\n";
+    }
+    if (!own.IsMap()) return;
+    for (auto it = own.begin(); it != own.end(); ++it)
+    {
+        const std::string key = it->first.Scalar();
+        if (preset[key].IsDefined() || (path.empty() && key == "scheme")) continue;
+        const std::string name = path.empty() ? key : path + "." + key;
+        if (it->second.IsMap())
+            for (auto sub = it->second.begin(); sub != it->second.end(); ++sub)
+                os << "    " << name << "." << sub->first.Scalar() << " " << valueText(sub->second)
+                   << " (the case adds)\n";
+        else
+            os << "    " << name << " " << valueText(it->second) << " (the case adds)\n";
+    }
+}
+} // namespace
+
+std::string dictionary::presetReport() const
+{
+    if (presetName_.empty()) return "";
+    std::ostringstream os;
+    os << "Scheme " << presetName_ << " (etc/schemes/" << presetName_ << "), as " << file_->name << " runs it:\n";
+    reportEntries(os, preset_->node_, node_, "");
+    return os.str();
 }
 
 } // namespace mps

@@ -12,6 +12,13 @@ Description
     Every key that is asked for, found or not, becomes a valid key of the
     dictionary; checkUnknownKeys() then rejects anything else in the file and
     names the nearest valid key, so a typo never falls back to a default.
+
+    A file whose top level has `scheme: NAME` takes every entry it does not
+    set itself from the preset etc/schemes/NAME of the project (as OpenFOAM's
+    #includeEtc): the case's entries override the preset's one by one, at any
+    depth, except that a sub-dictionary whose `type` differs from the
+    preset's replaces the preset's whole (another model reads other
+    entries). A message about an entry names the file it came from.
 \*---------------------------------------------------------------------------*/
 #pragma once
 
@@ -40,8 +47,17 @@ public:
 class dictionary
 {
 public:
-    //- Read caseDir/relativePath; the message of any error names relativePath.
+    //- Read caseDir/relativePath (with its scheme preset, if it names one); the message of any
+    //  error names relativePath.
     static dictionary read(const std::filesystem::path& caseDir, const std::string& relativePath);
+
+    //- The directory of the scheme presets: $MPS_PROJECT_DIR/etc/schemes, or the project's
+    //  etc/schemes where the environment does not say
+    static std::filesystem::path presetDirectory();
+
+    //- For the log: the scheme preset, each entry it sets as the case runs it, and the entries
+    //  the case overrides or adds ("" without a preset)
+    std::string presetReport() const;
 
     //- Parse YAML text (tests, generated dictionaries); displayName stands for the file.
     static dictionary parse(const std::string& text, const std::string& displayName);
@@ -119,6 +135,16 @@ private:
 
     dictionary(std::shared_ptr<const sourceFile> file, YAML::Node node, std::string path);
 
+    //- The key in this layer's own file (not the preset's)
+    bool ownFound(const std::string& key) const { return node_.IsMap() && node_[key].IsDefined(); }
+    //- Where the value of key comes from: the preset's layer when only it has the key
+    const dictionary* preset(const std::string& key) const
+    {
+        return !ownFound(key) && preset_ && preset_->found(key) ? preset_.get() : nullptr;
+    }
+    //- Put the preset's same sub-dictionary (or top level) under this one, sharing the known keys
+    void layOver(const dictionary& presetLayer);
+
     void allow(const std::string& key) const { known_->insert(key); }
     void recordDefault(const std::string& key, const std::string& value) const;
     YAML::Node valueNode(const std::string& key) const;
@@ -131,6 +157,10 @@ private:
     std::shared_ptr<std::set<std::string>> known_;
     //- Defaults taken, in the order they were asked for
     std::shared_ptr<std::vector<std::pair<std::string, std::string>>> defaults_;
+    //- The same sub-dictionary of the scheme preset: the entries this one does not set
+    std::shared_ptr<dictionary> preset_;
+    //- The preset's name (top level only)
+    std::string presetName_;
 };
 
 //- Edit distance, for "did you mean" suggestions
