@@ -237,6 +237,14 @@ tutorial_test(solitaryWave0.1 solitaryWave crest OVERRIDES waveProperties.waveHe
 set_tests_properties(regression.solitaryWave0.3.run regression.solitaryWave0.3.crest
   regression.solitaryWave0.1.run regression.solitaryWave0.1.crest PROPERTIES LABELS "regression;validation")
 set_tests_properties(regression.solitaryWave0.3.run regression.solitaryWave0.1.run PROPERTIES TIMEOUT 3600)
+# A standing wave in a closed tank from rest (benchmarks/standingWave.sh, the wave scheme of
+# tutorials/waveFlume; label `validation`, about 4 minutes a variant on one core): at a = 2 l0 and
+# 1.5 l0, its surface laid by volume, the mode at t = 0 within 2 % of the amplitude asked, and a loss
+# of at most 2 % a period counted from t = 0, first period included.
+regression_test(standingWave ${PROJECT_SOURCE_DIR}/benchmarks/standingWave.sh ${runs}/standingWave
+  waveFlumeTutorial waveFlumeTutorial-a0.015)
+set_tests_properties(regression.standingWave PROPERTIES LABELS "regression;validation" TIMEOUT 3600
+  ENVIRONMENT "MPS_PROJECT_DIR=${PROJECT_SOURCE_DIR};STANDING_WAVE_CHECK=0.02 0.02")
 # A solitary wave's run-up on a vertical wall in the laboratory (tutorials/solitaryRunup, the NOAA/NCTR
 # benchmark 3, case C: H/d = 0.70, it breaks on the slopes; label `validation`, about 25 minutes on
 # one core at its l0 = 0.02 m): the crest at the gauges of the flat part within 5 % of the measured
@@ -246,6 +254,15 @@ tutorial_test(solitaryRunupC solitaryRunup runUp
   --height-tolerance 0.05)
 set_tests_properties(regression.solitaryRunupC.run regression.solitaryRunupC.runUp PROPERTIES LABELS "regression;validation")
 set_tests_properties(regression.solitaryRunupC.run PROPERTIES TIMEOUT 3600)
+# A dam break against a wall in the laboratory (tutorials/damBreakImpact, Zhou, De Kat & Buchner
+# 1999; label `validation`, about 6 minutes on one core): the impact peak and the plateau after it at
+# P2 (50-ms means, the sensor's face) within 20 % of the measured ones, the water heights at H1 and H2
+# within 10 % of the measured ones on average over the record, one clock offset fitted at H2.
+tutorial_test(damBreakImpact damBreakImpact impact
+  COMMAND /usr/bin/python3 ${tutorials}/damBreakImpact/impact.py ${runs}/damBreakImpact
+  --pressure-tolerance 0.2 --height-tolerance 0.1)
+set_tests_properties(regression.damBreakImpact.run regression.damBreakImpact.impact PROPERTIES LABELS "regression;validation")
+set_tests_properties(regression.damBreakImpact.run PROPERTIES TIMEOUT 3600)
 # An irregular sea (tutorials/irregularWaveFlume, JONSWAP Hm0 = 0.03 m, Tp = 1 s, label `validation`):
 # over one repetition of the sea after the ramp, Hm0 at the gauge 1 m from the paddle and the
 # incident Hm0 of the reflection analysis within 10 % of the target.
