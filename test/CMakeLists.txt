@@ -182,7 +182,7 @@ set_tests_properties(regression.parallelRestart regression.parallelRestartActive
 
 regression_test(restart ${scripts}/restart.sh ${tutorials}/damBreak ${runs}/restart $<TARGET_FILE:compareStates> 0.05 0.1
   mpsSolution.maxSteps 0)
-regression_test(badInput ${scripts}/badInput.sh ${tutorials}/damBreak ${runs}/badInput)
+regression_test(badInput ${scripts}/badInput.sh ${tutorials}/damBreak ${runs}/badInput ${tutorials}/waveFlume)
 regression_test(blowUp ${scripts}/blowUp.sh ${tutorials}/hydrostatic ${runs}/blowUp)
 regression_test(threads ${scripts}/threads.sh ${tutorials}/squareDroplet ${runs}/threads
   $<TARGET_FILE:compareStates> 0.0015)

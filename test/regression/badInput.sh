@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The solver refuses a case with a mistake and names file:line:column and what was expected:
-#     badInput.sh TUTORIAL_DIR WORK_DIR
-# Each check edits (or deletes) one file of a fresh copy and greps the error message.
+#     badInput.sh TUTORIAL_DIR WORK_DIR [WAVE_TUTORIAL_DIR]
+# Each check edits (or deletes) one file of a fresh copy and greps the error message. With a wave
+# tutorial, also the entries the geometry contradicts: a wave maker's depth, a wave higher than the
+# water is deep, a gauge, a probe or a crest outside the domain, a damping zone beyond the water.
 set -uo pipefail
-tutorial=$1; work=$2
+tutorial=$1; work=$2; waveTutorial=${3:-}
 . "${MPS_PROJECT_DIR:?}/etc/bashrc"
 failures=0
 
@@ -75,6 +77,22 @@ expectGeneratorError()  # FILE SED_EXPR REGEX
 }
 expectGeneratorError system/particleDict 's/^particleSpacing:.*/particleSpacing: 1e-7/' \
     "system/particleDict:[0-9]+:[0-9]+: keyword 'particleSpacing': 1e-07 m would make about [0-9.e+]+ particles, which need about [0-9.e+]+ GiB .* expected a spacing of at least"
+
+if [ -n "$waveTutorial" ]; then
+    tutorial=$waveTutorial
+    expectError constant/waveProperties 's/^  waterDepth: 0.2 /  waterDepth: 0.3 /' \
+        "constant/waveProperties:[0-9]+:[0-9]+: keyword 'waterDepth': 0.3 m, but the water in front of the paddle 'paddle' is 0.2 m deep"
+    expectError constant/waveProperties 's/^  waveHeight: 0.04 /  waveHeight: 0.25 /' \
+        "constant/waveProperties:[0-9]+:[0-9]+: keyword 'waveHeight': 0.25 m is not less than the water depth \(waterDepth: 0.2 m\)"
+    expectError system/controlDict 's/^    x: \[1.0, /    x: [1.0, 99, /' \
+        "system/controlDict:[0-9]+:[0-9]+: keyword 'x', entry 2: x = 99 m is outside the domain, which spans x = .* m \(system/particleDict\)"
+    expectError system/controlDict 's/^functions:/functions:\n  wall:\n    type: pressureProbes\n    points: [[1, 0.1], [1, 9]]/' \
+        "system/controlDict:[0-9]+:[0-9]+: keyword 'points', entry 2: \(1 9\) m is outside the domain box"
+    expectError system/controlDict 's/^functions:/functions:\n  over:\n    type: overtopping\n    crest: [99, 0.3]/' \
+        "system/controlDict:[0-9]+:[0-9]+: keyword 'crest': \(99 0.3\) m is outside the domain box"
+    expectError constant/waveProperties 's/^  start: 4.0 /  start: 40 /; s/^  end: 5.5 /  end: 45 /' \
+        "constant/waveProperties:[0-9]+:[0-9]+: keyword 'start': the damping zone \[40, 45\] m holds no water: the water spans x = .* m at the start"
+fi
 
 echo "badInput: $failures failure(s)"
 [ $failures -eq 0 ]

@@ -147,6 +147,24 @@ def main():
     _, rows = analyse(tool, case, [])
     for row in rows:
         check(f'Hm0 at x = {row[0]:g} m, rows off the grid [m]', row[2], HM0, 0.01 * HM0)
+    # A gauge dry at the start (NaN, as a gauge on a dry bed reads) is left out and named; the
+    # others keep their sea state
+    case = os.path.join(work, 'dryGauge')
+    path = os.path.join(case, 'postProcessing', 'gauges', '0', 'surfaceHeight.dat')
+    write_record(path, 0.0)
+    with open(path) as f:
+        lines = f.readlines()
+    header, data = [l for l in lines if l.startswith('#')], np.loadtxt(path, comments='#')
+    data[:50, 2] = np.nan
+    with open(path, 'w') as out:
+        out.writelines(header)
+        np.savetxt(out, data, fmt='%.10g', delimiter='\t')
+    out = subprocess.run([tool, case], capture_output=True, text=True)
+    check('exit status with a dry gauge', float(out.returncode), 0.0, 0.0)
+    named = f'the gauge at x = {GAUGES[1]:g} m is dry at 50 of' in out.stderr
+    check('the dry gauge named', float(named), 1.0, 0.0)
+    rows = np.loadtxt(os.path.join(case, 'postProcessing', 'waveAnalysis', 'waveStatistics.dat'), comments='#')
+    check('gauges analysed', float(len(rows)), float(len(GAUGES) - 1), 0.0)
     print('PASS (waveAnalysis)' if failures == 0 else f'FAIL: {failures} checks')
     return 1 if failures else 0
 

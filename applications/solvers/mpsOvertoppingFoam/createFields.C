@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 
 using namespace mps;
 
@@ -98,6 +99,18 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir, bool parallel) : case
         const dictionary waves = dictionary::read(caseDir_, "constant/waveProperties");
         waveMaker_ = waveMaker::New(waves, {caseDir_, particles_, time_, props_.g.norm(), disc_.l0, start->name});
         absorption_ = absorption::New(waves);
+        if (absorption_ && time_ == 0.0)
+        {
+            // Where the water is at the start, for a zone the geometry contradicts
+            scalar first = std::numeric_limits<scalar>::max(), last = -first;
+            for (std::size_t i = 0; i < particles_.owned(); ++i)
+            {
+                if (particles_.type[i] != particleType::fluid) continue;
+                first = std::min(first, particles_.position[i].x());
+                last = std::max(last, particles_.position[i].x());
+            }
+            absorption_->checkAgainstTheWater(-comm().max(-first), comm().max(last));
+        }
         waves.checkUnknownKeys();
         if (waveMaker_) waveMaker_->move(particles_, time_);
         // Rank 0 writes the wave maker's files
@@ -114,7 +127,7 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir, bool parallel) : case
 
     // Function objects, continuing their history on a restart.
     const functionObjectContext context{caseDir_,   start->name, disc_.l0, disc_.reGradient, disc_.numberDensity.n0,
-                                        props_.rho, props_.g,    comm()};
+                                        props_.rho, props_.g,    comm(),   info_.domainMin,  info_.domainMax};
     functionObjects_ = functionObject::New(dictionary::read(caseDir_, "system/controlDict"), context);
     // Every run logs its incompressibility error, unless the case has its own entry of that name.
     if (std::none_of(functionObjects_.begin(), functionObjects_.end(),

@@ -273,6 +273,17 @@ def main(argv=None):
     path = args.gauges or os.path.join(args.case, 'postProcessing', 'gauges', '0', 'surfaceHeight.dat')
     t, xs, heights = read_gauges(path)
     t, heights, dt = window(t, heights, args.start, args.end, path)
+    # A gauge dry at some sample (no water under it: NaN) has no sea state: left out, and said
+    dry = ~np.isfinite(heights).all(axis=0)
+    for k in np.flatnonzero(dry):
+        times = t[~np.isfinite(heights[:, k])]
+        print(f'mpsWaveAnalysis: the gauge at x = {xs[k]:g} m is dry at {len(times)} of {len(t)} samples in '
+              f'[{t[0]:g}, {t[-1]:g}] s (from {times[0]:g} to {times[-1]:g} s): left out; a later -start may '
+              'find it wet', file=sys.stderr)
+    if dry.all():
+        sys.exit(f'mpsWaveAnalysis: {path}: every gauge is dry at some sample in [{t[0]:g}, {t[-1]:g}] s; '
+                 'expected gauges in the water (or a window, -start and -end, in which they are)')
+    xs, heights = xs[~dry], heights[:, ~dry]
     output = args.output or os.path.join(args.case, 'postProcessing', 'waveAnalysis')
     os.makedirs(output, exist_ok=True)
     means = heights.mean(axis=0)

@@ -86,4 +86,19 @@ void functionObject::execute(particles& p, scalar time, scalar dt)
     }
 }
 
+std::string functionObjectContext::outsideDomain(const vector& x, bool alongXOnly) const
+{
+    const bool outside = alongXOnly ? (x.x() < domainMin.x() || x.x() > domainMax.x())
+                                    : ((x.array() < domainMin.array()).any() || (x.array() > domainMax.array()).any());
+    if (!outside) return "";
+    std::ostringstream s;
+    if (alongXOnly)
+        s << "x = " << x.x() << " m is outside the domain, which spans x = " << domainMin.x() << " to " << domainMax.x()
+          << " m (system/particleDict)";
+    else
+        s << "(" << x.x() << " " << x.y() << ") m is outside the domain box (" << domainMin.x() << " " << domainMin.y()
+          << ") - (" << domainMax.x() << " " << domainMax.y() << ") m (system/particleDict)";
+    return s.str();
+}
+
 } // namespace mps

@@ -33,6 +33,7 @@ Description
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -57,6 +58,13 @@ struct functionObjectContext
     vector g = vector::Zero();
     //- The ranks of the run (one in a serial run)
     parallel::communicator comm = parallel::communicator::self();
+    //- The run's domain box (system/particleDict `domain`): where a particle may be
+    vector domainMin = vector::Constant(-std::numeric_limits<scalar>::max());
+    vector domainMax = vector::Constant(std::numeric_limits<scalar>::max());
+
+    //- "" when x is in the domain box along the directions asked (all by default), else what the
+    //  box is, for a message that names the entry
+    std::string outsideDomain(const vector& x, bool alongXOnly = false) const;
 };
 
 class functionObject

@@ -19,6 +19,8 @@ overtopping::overtopping(const std::string& name, const dictionary& d, const fun
       sign_(d.getChoice("landward", {"right", "left"}, "right") == "right" ? 1 : -1),
       particleVolume_(context.l0 * context.l0)
 {
+    if (const std::string outside = context.outsideDomain(crest_); !outside.empty())
+        d.fail("crest", "keyword 'crest': " + outside + "; expected the crest of a wall inside it");
     std::ostringstream header;
     header << "# Overtopping over the crest at (" << crest_.x() << " " << crest_.y() << ") m towards "
            << (sign_ > 0 ? "+x" : "-x") << "; volume per unit width, l0^2 = " << particleVolume_

@@ -21,6 +21,10 @@ pressureProbes::pressureProbes(const std::string& name, const dictionary& d, con
     : functionObject(name, d), points_(d.get<std::vector<vector>>("points")), radius_(context.radius)
 {
     if (points_.empty()) d.fail("points", "keyword 'points': expected at least one point [m]");
+    for (std::size_t k = 0; k < points_.size(); ++k)
+        if (const std::string outside = context.outsideDomain(points_[k]); !outside.empty())
+            throw inputError(d.whereEntry("points", k) + ": keyword 'points', entry " + std::to_string(k + 1) + ": "
+                             + outside + "; expected a point inside it");
     std::ostringstream header;
     header << "# Pressure [Pa] at the probes (kernel-weighted mean over fluid and wall particles within " << radius_
            << " m";

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iostream>
 #include <limits>
 #include <sstream>
 
@@ -19,6 +20,10 @@ waveGauges::waveGauges(const std::string& name, const dictionary& d, const funct
     : functionObject(name, d), x_(d.get<std::vector<double>>("x")), l0_(context.l0)
 {
     if (x_.empty()) d.fail("x", "keyword 'x': expected at least one gauge position [m]");
+    for (std::size_t k = 0; k < x_.size(); ++k)
+        if (const std::string outside = context.outsideDomain(vector(x_[k], 0.0), true); !outside.empty())
+            throw inputError(d.whereEntry("x", k) + ": keyword 'x', entry " + std::to_string(k + 1) + ": " + outside
+                             + "; expected a gauge inside it");
     std::ostringstream header;
     header << "# Free-surface height y [m] at the gauges (volume of water over the bed within 2 l0 of x)\n"
            << "# Time [s]";
@@ -67,9 +72,24 @@ scalar waveGauges::waterColumn(const particles& p, scalar x, scalar l0, const pa
     return columnAt(p, x, l0, comm).volume;
 }
 
-void waveGauges::writeRow(std::ostream& os, const particles& p, scalar)
+void waveGauges::writeRow(std::ostream& os, const particles& p, scalar time)
 {
-    for (const double x : x_) os << "\t" << surfaceHeight(p, x, l0_, comm());
+    std::vector<double> dry;
+    for (const double x : x_)
+    {
+        const scalar y = surfaceHeight(p, x, l0_, comm());
+        if (std::isnan(y)) dry.push_back(x);
+        os << "\t" << y;
+    }
+    // A gauge with no water under it at the start reads NaN until water comes (a dam break's), or
+    // for good (one put on the land by mistake): say so once
+    if (!dryReported_ && !dry.empty() && comm().master())
+    {
+        std::cout << "waveGauges '" << name() << "': no water at x =";
+        for (const double x : dry) std::cout << " " << x;
+        std::cout << " m at t = " << time << " s; the gauge reads NaN while it is dry\n";
+    }
+    dryReported_ = true;
 }
 
 } // namespace mps::functionObjects

@@ -59,6 +59,8 @@ protected:
 private:
     std::vector<double> x_;
     scalar l0_;
+    //- The gauges dry at the first row have been named in the log
+    bool dryReported_ = false;
 };
 
 } // namespace mps::functionObjects

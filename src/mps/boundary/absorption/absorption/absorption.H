@@ -39,6 +39,9 @@ public:
     virtual void apply(particles& p, scalar dt) const = 0;
 
     virtual std::string description() const = 0;
+    //- An input error if the model's place contradicts the water at the start, which spans
+    //  x = waterStart to waterEnd (a zone beyond the water)
+    virtual void checkAgainstTheWater(scalar /*waterStart*/, scalar /*waterEnd*/) const {}
 };
 
 } // namespace mps

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 namespace mps::absorptions
 {
@@ -14,12 +15,23 @@ const absorption::table::add<dampingZone> registration("dampingZone");
 }
 
 dampingZone::dampingZone(const dictionary& d)
-    : start_(d.get<double>("start")), end_(d.get<double>("end")), strength_(d.get<double>("strength"))
+    : start_(d.get<double>("start")), end_(d.get<double>("end")), strength_(d.get<double>("strength")),
+      whereStart_(d.where("start"))
 {
     if (!(end_ > start_))
         d.fail("end", "keyword 'end': expected a value greater than start (" + std::to_string(start_) + ")");
     if (!(strength_ >= 0.0 && std::isfinite(strength_)))
         d.fail("strength", "keyword 'strength': expected a number >= 0 [1/s]");
+}
+
+void dampingZone::checkAgainstTheWater(scalar waterStart, scalar waterEnd) const
+{
+    if (start_ < waterEnd && end_ > waterStart) return;
+    std::ostringstream s;
+    s << whereStart_ << ": keyword 'start': the damping zone [" << start_ << ", " << end_
+      << "] m holds no water: the water spans x = " << waterStart << " to " << waterEnd
+      << " m at the start; expected a zone over the far end of the water";
+    throw inputError(s.str());
 }
 
 scalar dampingZone::profile(scalar x) const

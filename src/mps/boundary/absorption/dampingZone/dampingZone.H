@@ -43,9 +43,12 @@ public:
     scalar factor(scalar x, scalar dt) const { return 1.0 / (1.0 + dt * strength_ * profile(x)); }
 
     std::string description() const override;
+    void checkAgainstTheWater(scalar waterStart, scalar waterEnd) const override;
 
 private:
     scalar start_, end_, strength_;
+    //- Where `start` is written, for a message
+    std::string whereStart_;
 };
 
 } // namespace mps::absorptions

@@ -3,8 +3,10 @@
 #include "io/dictionary.H"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <limits>
+#include <sstream>
 
 namespace mps
 {
@@ -15,6 +17,7 @@ std::unique_ptr<waveMaker> waveMaker::New(const dictionary& waveProperties, cons
     const dictionary d = waveProperties.subDict("waveMaker");
     auto maker = table::New(d.get<std::string>("type"), d, "type", d, c);
     d.checkUnknownKeys();
+    maker->checkAgainstTheWater(d, c);
     if (maker->absorber_)
     {
         // The correction the paddle had reached, before the rest positions are taken back from it
@@ -38,6 +41,58 @@ waveMaker::waveMaker(const dictionary& d, const context& c) : paddle_(d.get<std:
     region_ = c.p.regionIndex(paddle_);
     if (region_ < 0)
         d.fail("paddle", "keyword 'paddle': no region '" + paddle_ + "' in the particles; regions:" + c.p.regionList());
+}
+
+void waveMaker::checkAgainstTheWater(const dictionary& d, const context& c) const
+{
+    if (!d.found("waterDepth")) return;
+    const scalar depth = d.get<scalar>("waterDepth");
+    // No wave is higher than the water is deep (a solitary wave breaks at H/h of about 0.8)
+    for (const char* key : {"waveHeight", "significantWaveHeight"})
+    {
+        if (!d.found(key)) continue;
+        const scalar H = d.get<scalar>(key);
+        if (H >= depth)
+        {
+            std::ostringstream s;
+            s << "keyword '" << key << "': " << H << " m is not less than the water depth (waterDepth: " << depth
+              << " m); expected a wave lower than the water is deep (a solitary wave breaks at about 0.8 h)";
+            d.fail(key, s.str());
+        }
+    }
+    // The water the paddle stands in, at a fresh start (a restart starts with waves on it): the
+    // fluid within 3 l0 of the paddle's face, from half a spacing below its lowest particle to half
+    // a spacing above its highest
+    if (c.time > 0.0) return;
+    const scalar face = faceX(c.p);
+    scalar bottom = std::numeric_limits<scalar>::max(), top = -bottom;
+    for (std::size_t i = 0; i < c.p.size(); ++i)
+    {
+        if (c.p.type[i] != particleType::fluid) continue;
+        const vector& x = c.p.position[i];
+        if (x.x() < face || x.x() > face + 3.0 * c.l0) continue;
+        bottom = std::min(bottom, x.y());
+        top = std::max(top, x.y());
+    }
+    bottom = -comm_.max(-bottom);
+    top = comm_.max(top);
+    std::ostringstream s;
+    if (top < bottom)
+    {
+        s << "keyword 'waterDepth': " << depth << " m, but there is no water within 3 l0 in front of the paddle '"
+          << paddle_ << "' (its face at x = " << face << " m); expected the paddle to stand in the water";
+        d.fail("waterDepth", s.str());
+    }
+    const scalar measured = top - bottom + c.l0;
+    if (std::abs(measured - depth) > c.l0 + 1e-9 * depth)
+    {
+        s << "keyword 'waterDepth': " << depth << " m, but the water in front of the paddle '" << paddle_ << "' is "
+          << measured << " m deep (fluid particles from y = " << bottom << " to " << top
+          << " m within 3 l0 of its face at x = " << face
+          << " m, half a spacing added at each end); expected the depth of the water the paddle stands in, "
+             "within a spacing";
+        d.fail("waterDepth", s.str());
+    }
 }
 
 std::string waveMaker::description() const

@@ -118,6 +118,9 @@ protected:
     std::optional<activeAbsorption> absorber_;
 
 private:
+    //- The entries the water contradicts are errors: waterDepth against the water in front of the
+    //  paddle (at a fresh start), a wave height not less than the depth
+    void checkAgainstTheWater(const dictionary& d, const context& c) const;
     //- The front of the paddle (its largest x) in p
     scalar faceX(const particles& p) const;
 
