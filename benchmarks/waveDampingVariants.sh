@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # What the decay of the flume's waves depends on: a short copy of tutorials/waveFlume (flume 3.2 m,
 # damping zone from 1.7 m, ramp 1 s, run to 4.5 s, gauges at 0.3, 0.6, 0.9, 1.2 and 1.5 m) run with
-# one option changed at a time (the table in doc/waves.md). The wave height at a gauge is twice the
+# one option changed at a time. The wave height at a gauge is twice the
 # amplitude of the least-squares fit a sin(wt) + b cos(wt) + c at the wave period over [3, 4.5] s;
 # the number-density error is the mean over the same window of the incompressibility log.
 #     benchmarks/waveDampingVariants.sh [WORK_DIR=run/waveDampingVariants] [NAME...]
@@ -68,7 +68,7 @@ want higherOrder && variant higherOrder 's/source: numberDensity /source: higher
 # The consistent gradient, kept apart at short range by the collision model only (doc/waves.md)
 want plainGradientCollision0.85 && variant plainGradientCollision0.85 's/type: minimumPressure/type: plain/; s/distance: 0.5 /distance: 0.85 /' "" ""
 # The pressure step on the start-of-step positions with the mixed source, the corrected gradient
-# and collisions at 0.85 l0 (doc/waves.md, issue 17)
+# and collisions at 0.85 l0 (doc/waves.md)
 want startOfStep-corrected-collision0.85 && variant startOfStep-corrected-collision0.85 's/^  source: numberDensity.*/  configuration: startOfStep\n  source: mixed/; /^  relaxation:/d; s/type: minimumPressure/type: corrected/; s/distance: 0.5 /distance: 0.85 /' "" ""
 want corrected-collision0.85 && variant corrected-collision0.85 's/type: minimumPressure/type: corrected/; s/distance: 0.5 /distance: 0.85 /' "" ""
 # Shifting in place of the collisions (benchmarks/standingWave.sh, the ops variants)

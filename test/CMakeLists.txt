@@ -64,6 +64,13 @@ set_tests_properties(unit.waveHeight.firstHarmonic unit.waveHeight.fittedPeriod 
   unit.waveHeight.incidentWave unit.waveHeight.reflectionMisleadsOneGauge
   PROPERTIES LABELS unit)
 
+# The developer guide's table of model families names what the solver registers (-listModels)
+add_test(NAME unit.modelTable
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/modelTableCheck.py
+    $<TARGET_FILE:mpsOvertoppingFoam> ${PROJECT_SOURCE_DIR}/doc/developerGuide.md)
+set_tests_properties(unit.modelTable PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "PASS \\(modelTable\\)"
+  FAIL_REGULAR_EXPRESSION "FAIL")
+
 # mpsWaveAnalysis (applications/utilities/mpsWaveAnalysis): on the regular record above it finds R =
 # 0.3 within 0.02; on synthetic JONSWAP seas with and without a reflected sea of R = 0.4 it finds R,
 # the incident Hm0, each gauge's Hm0 and H1/3 as linear theory has them (test/regression/waveAnalysisCheck.py).

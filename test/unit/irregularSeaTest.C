@@ -218,10 +218,14 @@ TEST(irregularSea, checksItsEntries)
 TEST(irregularSea, aPistonMakesTheSeaOfItsWavesEntry)
 {
     // The wave maker reads `waves`: the piston's signal is the sea's, and an entry of regular waves
-    // beside it is unknown (a paddle with no water: no absorption, which would measure it)
+    // beside it is unknown (no absorption, which would measure the water; the water in front of the
+    // paddle is as deep as waterDepth says, which the wave maker checks)
     particles p;
-    p.regionNames = {"paddle"};
+    p.regionNames = {"paddle", "water"};
     p.append(vector(0.0, 0.05), particleType::wall, 0, 0);
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 20; ++j)
+            p.append(vector(0.005 + 0.01 * i, 0.005 + 0.01 * j), particleType::fluid, 1 + 20 * i + j, 1);
     const auto d = dictionary::parse("waveMaker:\n  type: piston\n  paddle: paddle\n  waterDepth: 0.2\n"
                                      "  activeAbsorption: false\n"
                                      "  waves: {type: irregular, significantWaveHeight: 0.05, peakPeriod: 1.2,\n"

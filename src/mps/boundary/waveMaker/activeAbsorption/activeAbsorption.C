@@ -28,6 +28,7 @@ activeAbsorption::activeAbsorption(const dictionary& d, const paddleWaves& waves
 {
     if (!(l0 > 0.0)) throw std::logic_error("activeAbsorption: the particle spacing l0 is not known");
     distance_ = d.getOrDefault<double>("gauge", 3.0 * l0);
+    whereGauge_ = d.where("gauge");
     // The gauge's kernel reaches 2 l0 either side: behind the face it would find no water.
     if (!(distance_ >= 2.0 * l0 * (1.0 - 1e-9) && std::isfinite(distance_)))
         d.fail("gauge", "keyword 'gauge': expected a distance [m] of at least 2 l0 = " + dictionary::text(2.0 * l0)
@@ -51,8 +52,9 @@ void activeAbsorption::start(const particles& p, scalar faceX, scalar t)
     if (!(y > 0.0))
     {
         std::ostringstream s;
-        s << "activeAbsorption: no water at its gauge, x = " << faceX + distance_ << " m (" << distance_
-          << " m in front of the paddle's face at x = " << faceX << " m), in the starting state";
+        s << whereGauge_ << ": activeAbsorption: no water at its gauge, x = " << faceX + distance_ << " m ("
+          << distance_ << " m in front of the paddle's face at x = " << faceX
+          << " m), in the starting state; expected the paddle to stand in the water";
         throw inputError(s.str());
     }
     state_ = state{};

@@ -130,6 +130,8 @@ private:
 
     std::unique_ptr<paddleSignal> target_;
     scalar l0_, distance_, gainPeriod_, gain_, driftTime_;
+    //- Where the gauge is set (or the dictionary, for its default), for a message
+    std::string whereGauge_;
     state state_;
     //- What the last step measured, for the log: eta_m, eta_target [m]
     scalar measured_ = 0.0, targetSurface_ = 0.0;
