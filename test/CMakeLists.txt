@@ -262,7 +262,7 @@ tutorial_test(solitaryRunupC solitaryRunup runUp
 set_tests_properties(regression.solitaryRunupC.run regression.solitaryRunupC.runUp PROPERTIES LABELS "regression;validation")
 set_tests_properties(regression.solitaryRunupC.run PROPERTIES TIMEOUT 3600)
 # A dam break against a wall in the laboratory (tutorials/damBreakImpact, Zhou, De Kat & Buchner
-# 1999; label `validation`, about 6 minutes on one core): the impact peak and the plateau after it at
+# 1999; label `validation`, about 7 minutes on one core): the impact peak and the plateau after it at
 # P2 (50-ms means, the sensor's face) within 20 % of the measured ones, the water heights at H1 and H2
 # within 10 % of the measured ones on average over the record, one clock offset fitted at H2.
 tutorial_test(damBreakImpact damBreakImpact impact
