@@ -123,6 +123,14 @@ std::string valueText(const YAML::Node& n)
     return out.c_str();
 }
 
+//- Does the case's sub-dictionary choose another model (`type`) than the preset's? Then it
+//  replaces the preset's whole instead of being merged with it
+bool anotherModel(const YAML::Node& own, const YAML::Node& preset)
+{
+    return own.IsMap() && preset.IsMap() && own["type"].IsDefined() && preset["type"].IsDefined()
+           && valueText(own["type"]) != valueText(preset["type"]);
+}
+
 } // namespace
 
 std::size_t editDistance(const std::string& a, const std::string& b)
@@ -483,11 +491,7 @@ dictionary dictionary::subDict(const std::string& key) const
     if (preset_ && preset_->found(key) && preset_->node_[key].IsMap())
     {
         // Merged entry by entry, unless the case chose another model than the preset's
-        const YAML::Node& own = n;
-        const YAML::Node& theirs = preset_->node_[key];
-        const bool otherModel = own["type"].IsDefined() && theirs["type"].IsDefined()
-                                && valueText(own["type"]) != valueText(theirs["type"]);
-        if (!otherModel) sub.layOver(preset_->subDict(key));
+        if (!anotherModel(n, preset_->node_[key])) sub.layOver(preset_->subDict(key));
     }
     return sub;
 }
@@ -588,9 +592,7 @@ void reportEntries(std::ostream& os, const YAML::Node& preset, const YAML::Node&
         const YAML::Node mine = caseHasIt ? own[key] : YAML::Node();
         if (theirs.IsMap())
         {
-            const bool otherModel = mine.IsMap() && mine["type"].IsDefined() && theirs["type"].IsDefined()
-                                    && valueText(mine["type"]) != valueText(theirs["type"]);
-            if (otherModel)
+            if (anotherModel(mine, theirs))
             {
                 os << "    " << name << ": the case's own (type " << valueText(mine["type"])
                    << "), in place of the scheme's (type " << valueText(theirs["type"]) << "):\n";

@@ -71,14 +71,31 @@ scalar pressureProbes::sample(const particles& p, const vector& x, scalar radius
 
 scalar pressureProbes::sampleFace(const particles& p, const vector& x) const
 {
-    // The mean of the samples that have a particle near; NaN if none has
+    // The Shepard sums of every sample point of the face in one pass over the particles (the
+    // particles out of reach of the whole face skipped), then one reduction over the ranks
+    const std::size_t n = faceOffsets_.size();
+    scalar reach = 0.0;
+    for (const vector& offset : faceOffsets_) reach = std::max(reach, offset.norm());
+    reach += radius_;
+    std::vector<double> sums(2 * n, 0.0); // sum w, sum w p of each sample point
+    for (std::size_t i = 0; i < p.owned(); ++i)
+    {
+        if (p.type[i] == particleType::dummy || (p.position[i] - x).norm() >= reach) continue;
+        for (std::size_t k = 0; k < n; ++k)
+        {
+            const scalar w = kernel::weight((p.position[i] - x - faceOffsets_[k]).norm(), radius_);
+            sums[2 * k] += w;
+            sums[2 * k + 1] += w * p.pressure[i];
+        }
+    }
+    comm().sum(sums);
+    // The mean of the sample points that have a particle near; NaN if none has
     scalar sum = 0.0;
     int count = 0;
-    for (const vector& offset : faceOffsets_)
+    for (std::size_t k = 0; k < n; ++k)
     {
-        const scalar s = sample(p, x + offset, radius_, comm());
-        if (std::isnan(s)) continue;
-        sum += s;
+        if (!(sums[2 * k] > 0.0)) continue;
+        sum += sums[2 * k + 1] / sums[2 * k];
         ++count;
     }
     return count > 0 ? sum / count : std::numeric_limits<scalar>::quiet_NaN();
