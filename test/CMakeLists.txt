@@ -132,6 +132,11 @@ endforeach()
 # domain on 2 ranks; and the errors of a parallel run, each said once by one rank, none a hang.
 regression_test(parallelRestart ${scripts}/parallelRestart.sh ${tutorials}/damBreak ${runs}/parallelRestart
   $<TARGET_FILE:compareStates> 0.05 0.1 1e-6)
+# ... killed at random steps and resumed on the 2 ranks that wrote it: bit for bit
+regression_test(parallelKilledRestart ${scripts}/killedRestart.sh ${tutorials}/damBreak ${runs}/parallelKilledRestart
+  $<TARGET_FILE:compareStates> 0.25 3)
+set_tests_properties(regression.parallelKilledRestart PROPERTIES
+  ENVIRONMENT "MPS_PROJECT_DIR=${PROJECT_SOURCE_DIR};MPS_RANKS=2")
 # ... and the absorbing paddle's (test/cases/absorbingPaddleRestart): its correction, written by
 # rank 0 to uniform/waveMaker, read back on 1 and on 3 ranks
 regression_test(parallelRestartActiveAbsorption ${scripts}/parallelRestart.sh
@@ -180,15 +185,20 @@ regression_test(parallelSplash.leastSquares ${scripts}/parallelCase.sh
 regression_test(parallelSplash.defectCorrection ${scripts}/parallelCase.sh
   ${CMAKE_CURRENT_SOURCE_DIR}/cases/parallelSplash ${runs}/parallelSplashDefectCorrection 4
   $<TARGET_FILE:compareStates> 1e-6 mpsSchemes.defectCorrections 1 mpsSchemes.model none)
-set_tests_properties(regression.parallelRestart regression.parallelRestartActiveAbsorption regression.parallelThreads
+set_tests_properties(regression.parallelRestart regression.parallelKilledRestart regression.parallelRestartActiveAbsorption regression.parallelThreads
   regression.parallelBlowUp regression.parallelLeaving
   regression.parallelErrors regression.parallelFunctionObjects regression.parallelBreakwater.standard
   regression.parallelBreakwater.surfaceTension regression.parallelWaveFlume regression.parallelIrregularSea regression.parallelActiveAbsorption
   regression.parallelSplash regression.parallelSplash.noSurfaceTension regression.parallelSplash.leastSquares
   regression.parallelSplash.defectCorrection PROPERTIES PROCESSORS 2 LABELS "regression;mpi")
 
-regression_test(restart ${scripts}/restart.sh ${tutorials}/damBreak ${runs}/restart $<TARGET_FILE:compareStates> 0.05 0.1
-  mpsSolution.maxSteps 0)
+regression_test(restart ${scripts}/restart.sh ${tutorials}/damBreak ${runs}/restart $<TARGET_FILE:compareStates> 0.05 0.1)
+# Killed (SIGKILL) at random steps and resumed from the latest written time each time: the dam break
+# (its MueLu preconditioner kept across steps) serially and over 2 ranks, and the wave scheme.
+regression_test(killedRestart ${scripts}/killedRestart.sh ${tutorials}/damBreak ${runs}/killedRestart
+  $<TARGET_FILE:compareStates> 0.25 5)
+regression_test(killedRestartWaveScheme ${scripts}/killedRestart.sh ${tutorials}/waveFlume
+  ${runs}/killedRestartWaveScheme $<TARGET_FILE:compareStates> 0.6 3 writeInterval 0.1)
 regression_test(badInput ${scripts}/badInput.sh ${tutorials}/damBreak ${runs}/badInput ${tutorials}/waveFlume)
 regression_test(blowUp ${scripts}/blowUp.sh ${tutorials}/hydrostatic ${runs}/blowUp)
 regression_test(threads ${scripts}/threads.sh ${tutorials}/squareDroplet ${runs}/threads
@@ -199,13 +209,13 @@ regression_test(threadsDamBreak ${scripts}/threads.sh ${tutorials}/damBreak ${ru
 # The wave scheme (start-of-step pressure step, corrected gradient; tutorials/waveFlume, paddle and
 # damping zone) restarts to round-off and runs on any number of threads to the same bits.
 regression_test(restartWaveScheme ${scripts}/restart.sh ${tutorials}/waveFlume ${runs}/restartWaveScheme
-  $<TARGET_FILE:compareStates> 0.05 0.1 mpsSolution.maxSteps 0)
+  $<TARGET_FILE:compareStates> 0.05 0.1 writeInterval 0.05)
 regression_test(threadsWaveScheme ${scripts}/threads.sh ${tutorials}/waveFlume ${runs}/threadsWaveScheme
   $<TARGET_FILE:compareStates> 0.05)
 # A paddle that absorbs (test/cases/absorbingPaddleRestart: a 1-m flume closed by a wall) restarts
 # from the correction it wrote to uniform/waveMaker, to round-off.
 regression_test(restartActiveAbsorption ${scripts}/restart.sh ${CMAKE_CURRENT_SOURCE_DIR}/cases/absorbingPaddleRestart
-  ${runs}/restartActiveAbsorption $<TARGET_FILE:compareStates> 0.05 0.1 mpsSolution.maxSteps 0)
+  ${runs}/restartActiveAbsorption $<TARGET_FILE:compareStates> 0.05 0.1 writeInterval 0.05)
 
 # Free-surface criteria and surface tension (doc/surfaceTension.md); each drop also runs without
 # surface tension as a control.

@@ -39,7 +39,7 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir, bool parallel) : case
                 + ": no particles for startTime " + timeName(control_.startTime, control_.timePrecision)
                 + " (run mpsParticleGen to make 0/, or set startFrom latestTime)");
     }
-    particles_ = readParticleFile(caseDir_ / start->name / start->particleFile, info_);
+    particles_ = readParticleFile(caseDir_ / start->name / start->particleFile, info_, &pieceSizes_);
     const timeState state = readTimeState(caseDir_, *start);
     time_ = state.value;
     index_ = startIndex_ = state.index;
@@ -155,11 +155,19 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir, bool parallel) : case
         if (waveMaker_) waveMaker_->setCommunicator(comm());
         // Every rank has read all the particles (of one file, or of the pieces of a parallel run on
         // any number of ranks) and built the models from them alike; now each keeps a block of
-        // them by index, and the first step's lists partition them by space (Zoltan2) and send
-        // each to its sub-domain.
+        // them, and the first step's lists partition them by space (Zoltan2) and send each to its
+        // sub-domain. The block is the rank's own piece when as many ranks wrote the time: the
+        // partition is then the one the run that wrote it made next (writeFields), to the bit.
         const std::size_t n = particles_.size(), rank = comm().rank(), ranks = comm().size();
+        std::size_t first = n * rank / ranks, last = n * (rank + 1) / ranks;
+        if (pieceSizes_.size() == ranks)
+        {
+            first = 0;
+            for (std::size_t k = 0; k < rank; ++k) first += pieceSizes_[k];
+            last = first + pieceSizes_[rank];
+        }
         std::vector<std::int32_t> block;
-        for (std::size_t i = n * rank / ranks; i < n * (rank + 1) / ranks; ++i) block.push_back(std::int32_t(i));
+        for (std::size_t i = first; i < last; ++i) block.push_back(std::int32_t(i));
         particles_.permute(block);
     }
     distribution_.ownAll(particles_);

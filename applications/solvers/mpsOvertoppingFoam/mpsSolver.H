@@ -163,6 +163,8 @@ private:
     mps::parallel::particleDistribution distribution_;
     //- No partition made yet
     bool partitioned_ = false;
+    //- The particles of each piece of the starting time, when several ranks wrote it
+    std::vector<std::size_t> pieceSizes_;
 
     // State
     mps::particles particles_;

@@ -47,6 +47,11 @@ void mpsSolver::writeFields()
     }
     if (comm().master()) writeTimeSeries(caseDir_);
     std::cout << "Writing time " << name << "\n";
+    // A run restarted from this time has no kept preconditioner and partitions its pieces anew
+    // (createFields); the run that wrote it does the same, so that the two take the same steps
+    // to the bit.
+    projection_->startAfresh();
+    partitioned_ = false;
 }
 
 void mpsSolver::writeLastGoodState()

@@ -257,6 +257,21 @@ protected:
 };
 vtkStandardNewMacro(summaryWriter);
 
+//- VTK's reader of a .pvtp, which also tells how many particles each piece held
+class summaryReader : public vtkXMLPPolyDataReader
+{
+public:
+    static summaryReader* New();
+    vtkTypeMacro(summaryReader, vtkXMLPPolyDataReader);
+    std::vector<std::size_t> pieceSizes()
+    {
+        std::vector<std::size_t> sizes;
+        for (int k = 0; k < GetNumberOfPieces(); ++k) sizes.push_back(std::size_t(GetNumberOfPointsInPiece(k)));
+        return sizes;
+    }
+};
+vtkStandardNewMacro(summaryReader);
+
 //- Appended binary, zlib, 64-bit headers: the settings of every particle file
 
 template <class Writer> void configure(Writer& writer)
@@ -315,7 +330,8 @@ void writeParticleSummary(const std::filesystem::path& summary, const particles&
     if (writer->Write() != 1) throw std::runtime_error("cannot write particle file " + summary.string());
 }
 
-particles readParticleFile(const std::filesystem::path& file, particleFileInfo& info)
+particles readParticleFile(const std::filesystem::path& file, particleFileInfo& info,
+                           std::vector<std::size_t>* pieceSizes)
 {
     if (!std::filesystem::exists(file))
     {
@@ -323,12 +339,14 @@ particles readParticleFile(const std::filesystem::path& file, particleFileInfo& 
     }
     // A file written by several ranks (.pvtp) is read whole: its pieces, one after the other
     vtkSmartPointer<vtkXMLReader> reader;
+    vtkSmartPointer<summaryReader> summary;
     if (file.extension() == ".pvtp")
-        reader = vtkSmartPointer<vtkXMLPPolyDataReader>::New();
+        reader = summary = vtkSmartPointer<summaryReader>::New();
     else
         reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
     reader->SetFileName(file.c_str());
     reader->Update();
+    if (pieceSizes) *pieceSizes = summary ? summary->pieceSizes() : std::vector<std::size_t>{};
     vtkPolyData* poly = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
     if (reader->GetErrorCode() != 0 || !poly || !poly->GetPoints())
     {

@@ -56,7 +56,9 @@ void writeParticleSummary(const std::filesystem::path& summary, const particles&
                           int pieces, const std::vector<std::string>* optional = nullptr);
 
 //- Read a particle file (.vtp, or the pieces of a .pvtp as one); throws inputError naming the file
-//  and the missing array on a bad file
-particles readParticleFile(const std::filesystem::path& file, particleFileInfo& info);
+//  and the missing array on a bad file. pieceSizes (if given): the particles of each piece of a
+//  .pvtp, in the order they were read; empty for a .vtp
+particles readParticleFile(const std::filesystem::path& file, particleFileInfo& info,
+                           std::vector<std::size_t>* pieceSizes = nullptr);
 
 } // namespace mps

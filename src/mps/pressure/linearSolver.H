@@ -65,6 +65,10 @@ public:
 
     //- Relative residual the solve aims at [-]
     virtual scalar tolerance() const = 0;
+
+    //- Forget what earlier solves left for the next (a kept preconditioner): the next solve is the
+    //  one a run restarted here makes
+    virtual void startAfresh() {}
 };
 
 } // namespace mps::pressure

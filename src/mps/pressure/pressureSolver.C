@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -171,6 +172,10 @@ struct pressureSolver::impl
     void newPreconditioner(const Teuchos::RCP<matrixType>& A)
     {
         M = Teuchos::null;
+        // The eigenvalue estimates (MueLu's prolongator smoothing, Ifpack2's Chebyshev) start from
+        // random vectors drawn with std::rand(): the same seed each time makes the preconditioner
+        // a function of A alone, the same in a restarted run as in the run that went on.
+        std::srand(1);
         M = buildPreconditioner(A);
         preconditionerAge = 0;
     }
@@ -333,6 +338,12 @@ std::shared_ptr<entryStorage> pressureSolver::newEntryStorage() const
 std::string pressureSolver::description() const { return impl_->solverName + " + " + impl_->preconditionerType; }
 
 scalar pressureSolver::tolerance() const { return impl_->tolerance; }
+
+void pressureSolver::startAfresh()
+{
+    impl_->M = Teuchos::null;
+    impl_->rebuildNext = true;
+}
 
 bool pressureSolver::needsSymmetricMatrix() const { return impl_->solverName == "CG"; }
 

@@ -79,6 +79,7 @@ public:
     std::string description() const override;
     scalar tolerance() const override;
     bool needsSymmetricMatrix() const override;
+    void startAfresh() override;
 
 private:
     struct impl;

@@ -111,6 +111,8 @@ public:
     };
     const defectReport& lastDefect() const { return lastDefect_; }
     const linearSolver& solver() const { return *solver_; }
+    //- The next step as a run restarted here takes it (linearSolver::startAfresh)
+    void startAfresh() { solver_->startAfresh(); }
 
     // Over the ranks of a distribution (setDistribution; none: serial) the PPE is solved over all
     // of them, and the halo copies get their owners' number density, flags and pressure.

@@ -18,12 +18,14 @@ std::unique_ptr<waveMaker> waveMaker::New(const dictionary& waveProperties, cons
     auto maker = table::New(d.get<std::string>("type"), d, "type", d, c);
     d.checkUnknownKeys();
     maker->checkAgainstTheWater(d, c);
+    const std::string file = c.startName + "/uniform/waveMaker";
+    const bool restart = std::filesystem::exists(c.caseDir / file);
+    const dictionary state = restart ? dictionary::read(c.caseDir, file) : dictionary::parse("{}", file);
     if (maker->absorber_)
     {
         // The correction the paddle had reached, before the rest positions are taken back from it
-        const std::string file = c.startName + "/uniform/waveMaker";
-        if (std::filesystem::exists(c.caseDir / file))
-            maker->absorber_->restoreState(dictionary::read(c.caseDir, file).subDict("activeAbsorption"));
+        if (restart)
+            maker->absorber_->restoreState(state.subDict("activeAbsorption"));
         else if (c.time > 0.0)
             throw inputError((c.caseDir / file).string()
                              + ": not found: the paddle's active absorption cannot restart without the correction "
@@ -32,7 +34,12 @@ std::unique_ptr<waveMaker> waveMaker::New(const dictionary& waveProperties, cons
         else
             maker->absorber_->start(c.p, maker->faceX(c.p), c.time);
     }
-    maker->setRestPositions(c.p, c.time);
+    // The rest positions as written: taken back from the positions, they would be a rounding off
+    // the ones the run that wrote them goes on with
+    if (restart && state.found("restPositions"))
+        maker->readRestPositions(state.subDict("restPositions"), c.p);
+    else
+        maker->setRestPositions(c.p, c.time);
     return maker;
 }
 
@@ -100,7 +107,27 @@ std::string waveMaker::description() const
     return "paddle '" + paddle_ + "', " + motion_ + (absorber_ ? "; " + absorber_->text() : std::string());
 }
 
-std::string waveMaker::state() const { return absorber_ ? "activeAbsorption:\n" + absorber_->stateText() : ""; }
+std::string waveMaker::state() const
+{
+    std::vector<std::int64_t> ids;
+    for (const auto& [id, x0] : restPosition_) ids.push_back(id);
+    std::sort(ids.begin(), ids.end());
+    std::ostringstream s;
+    s.precision(17); // round trip
+    s << "restPositions:         # of the paddle's particles, by id\n  ids: [";
+    for (std::size_t k = 0; k < ids.size(); ++k) s << (k ? ", " : "") << ids[k];
+    s << "]\n  points: [";
+    for (std::size_t k = 0; k < ids.size(); ++k)
+    {
+        const vector& x0 = restPosition_.at(ids[k]);
+        s << (k ? ",\n           [" : "[");
+        for (int d = 0; d < nDim; ++d) s << (d ? ", " : "") << x0[d];
+        s << "]";
+    }
+    s << "]\n";
+    if (absorber_) s << "activeAbsorption:\n" << absorber_->stateText();
+    return s.str();
+}
 
 scalar waveMaker::faceX(const particles& p) const
 {
@@ -108,6 +135,25 @@ scalar waveMaker::faceX(const particles& p) const
     for (std::size_t i = 0; i < p.size(); ++i)
         if (p.region[i] == region_ && p.type[i] != particleType::fluid) face = std::max(face, p.position[i].x());
     return comm_.max(face);
+}
+
+void waveMaker::readRestPositions(const dictionary& d, const particles& p)
+{
+    const auto ids = d.get<std::vector<double>>("ids");
+    const auto points = d.get<std::vector<vector>>("points");
+    d.checkUnknownKeys();
+    if (points.size() != ids.size())
+        d.fail("points", "keyword 'points': " + std::to_string(points.size()) + " points for " + std::to_string(ids.size())
+                             + " ids; expected one rest position for each id");
+    restPosition_.clear();
+    for (std::size_t k = 0; k < ids.size(); ++k) restPosition_[std::int64_t(ids[k])] = points[k];
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (p.region[i] != region_ || p.type[i] == particleType::fluid) continue;
+        if (!restPosition_.count(p.id[i]))
+            d.fail("ids", "keyword 'ids': no rest position for particle " + std::to_string(p.id[i]) + " of the paddle '"
+                              + paddle_ + "'; expected every particle of the paddle (a file of another case?)");
+    }
 }
 
 void waveMaker::setRestPositions(const particles& p, scalar t)

@@ -68,6 +68,9 @@ public:
 
     //- Record the rest position of every paddle particle, p being the state at time t
     void setRestPositions(const particles& p, scalar t);
+    //- The rest positions a run wrote (`restPositions` of uniform/waveMaker), for every paddle
+    //  particle of p
+    void readRestPositions(const dictionary& d, const particles& p);
 
     //- Put the paddle particles where the motion has them at time t, with its velocity; p is the
     //  state the paddle's correction (if it absorbs) measures the water of, the state at the time
@@ -87,7 +90,8 @@ public:
     activeAbsorption* absorber() { return absorber_ ? &*absorber_ : nullptr; }
     const activeAbsorption* absorber() const { return absorber_ ? &*absorber_ : nullptr; }
 
-    //- What a restart needs besides the particles (YAML for uniform/waveMaker; empty: nothing)
+    //- What a restart needs besides the particles (YAML for uniform/waveMaker): the paddle's rest
+    //  positions, and the absorber's state
     std::string state() const;
 
     //- After a step is kept: the row of the absorption's log, when it has one open
