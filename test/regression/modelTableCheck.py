@@ -16,9 +16,11 @@ def main():
     listed = subprocess.run([solver, '-listModels'], capture_output=True, text=True, check=True).stdout
     registered = {}
     for line in listed.splitlines():
+        if not line or line[0] in ' *':
+            continue  # the notes on the experimental models
         family, _, names = line.partition(':')
         if names:
-            registered[family.strip()] = set(names.split())
+            registered[family.strip()] = set(name.rstrip('*') for name in names.split())
     documented = {}
     for line in open(guide):
         cells = [cell.strip() for cell in line.strip().strip('|').split('|')]

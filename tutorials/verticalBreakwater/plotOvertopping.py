@@ -75,6 +75,9 @@ def main():
                 summary[1][0], summary[0][0], summary[0][0],
                 100 * (summary[1][2] - summary[0][2]) / summary[0][2],
                 100 * (summary[1][3] - summary[0][3]) / summary[0][3]))
+            f.write("# one run a variant is one realisation: runs that differ only in round-off overtop\n"
+                    "# 153 to 164 particles; over six a variant surface tension overtops 4.8 +- 1.6 % less\n"
+                    "# (doc/waves.md, the breakwater's ensemble), and one pair alone can give either sign\n")
     print(open(os.path.join("figures", "summary.dat")).read(), end="")
 
     times = [t for t in args.snapshots

@@ -51,12 +51,21 @@ void listModels(std::ostream& os)
 {
     std::vector<modelFamily> families = modelFamilies();
     std::sort(families.begin(), families.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
+    std::vector<std::string> notes;
     for (const modelFamily& family : families)
     {
         os << family.name << ":";
-        for (const std::string& name : family.names()) os << " " << name;
+        const auto experimental = family.experimental();
+        for (const std::string& name : family.names())
+        {
+            const auto note = experimental.find(name);
+            os << " " << name << (note != experimental.end() ? "*" : "");
+            if (note != experimental.end()) notes.push_back("  " + name + " (" + family.name + "): " + note->second);
+        }
         os << "\n";
     }
+    if (!notes.empty()) os << "\n* experimental, not for production runs yet:\n";
+    for (const std::string& note : notes) os << note << "\n";
 }
 
 //- An error message in one write after the log so far, so that mpirun, which forwards each rank's
@@ -281,8 +290,8 @@ int mpsSolver::run()
     }
     for (const auto& f : functionObjects_)
         if (const std::string line = f->summary(); !line.empty()) std::cout << line << "\n";
-    statistics_.report(std::cout, index_ - startIndex_, total, fluid, elapsed(wallStart), projection_->solves(),
-                       timers_.largestOver(comm()));
+    statistics_.report(std::cout, index_ - startIndex_, time_ - startTime, total, fluid, elapsed(wallStart),
+                       projection_->solves(), timers_.largestOver(comm()));
     return 0;
 }
 

@@ -1,11 +1,14 @@
 #include "runStatistics.H"
 
-void runStatistics::report(std::ostream& os, long steps, std::size_t particles, std::size_t fluidParticles, double wall,
-                           const mps::pressure::projection::statistics& solves, const mps::phaseTimers& timers) const
+void runStatistics::report(std::ostream& os, long steps, double simulated, std::size_t particles,
+                           std::size_t fluidParticles, double wall, const mps::pressure::projection::statistics& solves,
+                           const mps::phaseTimers& timers) const
 {
     os << "Run summary: " << steps << " steps, " << particles << " particles, wall time " << wall << " s, "
        << (steps ? 1e3 * wall / steps : 0.0) << " ms/step, " << (steps ? 1e6 * wall / (double(steps) * particles) : 0.0)
        << " us/particle-step\n"
+       << "Simulated: " << simulated << " s in " << wall << " s of wall time, "
+       << (wall > 0.0 ? 3600.0 * simulated / wall : 0.0) << " simulated seconds per wall hour\n"
        << "PPE iterations: mean " << (steps ? double(solves.iterations) / steps : 0.0) << ", max "
        << solves.maxIterations << ", not converged in " << solves.notConverged << " step(s); neighbour lists built "
        << neighbourRebuilds << " times\n"

@@ -51,9 +51,11 @@ public:
     //- After the first step of the run: the code of every phase is paged in by then
     void firstStepDone() { firstStepFileBytes_ = mps::fileBackedResidentBytes(); }
 
-    //- The summary: speed, PPE iterations, counts, memory, the phases' times
-    void report(std::ostream& os, long steps, std::size_t particles, std::size_t fluidParticles, double wallSeconds,
-                const mps::pressure::projection::statistics& solves, const mps::phaseTimers& timers) const;
+    //- The summary: speed, PPE iterations, counts, memory, the phases' times; simulatedSeconds:
+    //  the simulated time the run covered
+    void report(std::ostream& os, long steps, double simulatedSeconds, std::size_t particles,
+                std::size_t fluidParticles, double wallSeconds, const mps::pressure::projection::statistics& solves,
+                const mps::phaseTimers& timers) const;
 
 private:
     //- Resident memory before the case was read: libraries, MPI, Kokkos [bytes]

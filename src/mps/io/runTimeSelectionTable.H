@@ -25,7 +25,9 @@ Description
     The tables are filled by static objects before main(), so the library
     is linked whole (CMake's WHOLE_ARCHIVE feature, src/mps/CMakeLists.txt):
     an object file that nothing else references would otherwise be dropped
-    with its registration. modelFamilies() lists every table, for
+    with its registration. A model not ready for production runs says why
+    in its registration: add<circleFit> registration("circleFit", "...").
+    modelFamilies() lists every table, for
     `mpsOvertoppingFoam -listModels` and the test that compares the
     registered names with doc/userGuide.md.
 \*---------------------------------------------------------------------------*/
@@ -55,6 +57,8 @@ struct modelFamily
 {
     std::string name;
     std::function<std::vector<std::string>()> names;
+    //- Of the models registered as experimental: why, by name
+    std::function<std::map<std::string, std::string>()> experimental;
 };
 
 //- Every family whose table has been filled, in the order they were first used
@@ -73,7 +77,9 @@ public:
     template <class Model> class add
     {
     public:
-        explicit add(const std::string& name)
+        //- `experimental`: why the model is not for production runs yet (where it falls short, and
+        //  the doc that shows it); -listModels marks it and the log says it when it is chosen
+        explicit add(const std::string& name, const std::string& experimental = "")
         {
             constructor make;
             if constexpr (std::is_same_v<Model, noModel>)
@@ -83,6 +89,7 @@ public:
                 { return std::make_unique<Model>(std::forward<Args>(args)...); };
             if (!entries().emplace(name, make).second)
                 throw std::logic_error(std::string(Base::familyName) + " '" + name + "' registered twice");
+            if (!experimental.empty()) notes()[name] = experimental;
         }
     };
 
@@ -112,6 +119,8 @@ public:
         }
         std::unique_ptr<Base> model = entry->second(std::forward<Args>(args)...);
         std::cout << "Selecting " << Base::familyName << " " << name;
+        if (const auto note = notes().find(name); note != notes().end())
+            std::cout << " (experimental: " << note->second << ")";
         const std::string defaults = dict.defaultsTaken();
         if (!defaults.empty()) std::cout << " (defaults: " << defaults << ")";
         std::cout << "\n";
@@ -138,9 +147,14 @@ private:
     static std::map<std::string, constructor>& entries()
     {
         static std::map<std::string, constructor> table;
-        static const bool listed = (modelFamilies().push_back({Base::familyName, &names}), true);
+        static const bool listed = (modelFamilies().push_back({Base::familyName, &names, &notes}), true);
         (void)listed;
         return table;
+    }
+    static std::map<std::string, std::string>& notes()
+    {
+        static std::map<std::string, std::string> experimental;
+        return experimental;
     }
 };
 

@@ -15,7 +15,8 @@ namespace mps::surfaceTensionModels
 
 namespace
 {
-const surfaceTensionModel::table::add<circleFit> registration("circleFit");
+const surfaceTensionModel::table::add<circleFit> registration(
+    "circleFit", "the square drop breaks up and its oscillation is too slow (doc/surfaceTension.md)");
 }
 
 circleFit::circleFit(const dictionary& dict, const context& c) : surfaceTensionModel(dict, c, 0.55)

@@ -12,7 +12,8 @@ namespace mps::laplacianModels
 
 namespace
 {
-const laplacianModel::table::add<leastSquares> registration("leastSquares");
+const laplacianModel::table::add<leastSquares> registration(
+    "leastSquares", "in no tutorial, not validated against the standard Laplacian on a flow (doc/waves.md)");
 
 // The basis: nDim linear and nDim (nDim + 1) / 2 quadratic terms
 constexpr int basisSize = nDim + nDim * (nDim + 1) / 2;

@@ -7,7 +7,8 @@ namespace mps::ppeSources
 
 namespace
 {
-const ppeSource::table::add<higherOrder> registration("higherOrder");
+const ppeSource::table::add<higherOrder> registration(
+    "higherOrder", "in the wave flume the waves decay faster than with the default (doc/waves.md); not over MPI ranks");
 }
 
 higherOrder::higherOrder(const dictionary&, const kernel::discretisation& disc)
