@@ -115,6 +115,10 @@ def main():
             ax.set_title("%s, t = %s s (surface: %s)" % (v, t, "delta1" if layer == "surfaceLayer" else "delta0"),
                          fontsize=8)
             ax.tick_params(labelsize=7)
+            if row == len(times) - 1:
+                ax.set_xlabel("x [m]", fontsize=8)
+            if col == 0:
+                ax.set_ylabel("y [m]", fontsize=8)
     axes[0][0].legend(loc="upper left", fontsize=7, markerscale=4)
     fig.tight_layout()
     fig.savefig(os.path.join("figures", "snapshots.png"), dpi=120)
