@@ -200,6 +200,9 @@ regression_test(killedRestart ${scripts}/killedRestart.sh ${tutorials}/damBreak 
 regression_test(killedRestartWaveScheme ${scripts}/killedRestart.sh ${tutorials}/waveFlume
   ${runs}/killedRestartWaveScheme $<TARGET_FILE:compareStates> 0.6 3 writeInterval 0.1)
 regression_test(badInput ${scripts}/badInput.sh ${tutorials}/damBreak ${runs}/badInput ${tutorials}/waveFlume)
+# The tools (mpsWaveAnalysis, mpsErrorVsTime, mpsParticlesToCsv, mpsParticleGen, the solver) on
+# inputs they cannot use: a message naming the file or option, no traceback or abort.
+regression_test(toolInputs ${scripts}/toolInputs.sh ${runs}/toolInputs)
 regression_test(blowUp ${scripts}/blowUp.sh ${tutorials}/hydrostatic ${runs}/blowUp)
 regression_test(threads ${scripts}/threads.sh ${tutorials}/squareDroplet ${runs}/threads
   $<TARGET_FILE:compareStates> 0.0015)

@@ -82,7 +82,8 @@ def set_entries(case_dir, entries):
         return
     args = " ".join("'%s' '%s'" % (k, v) for k, v in entries)
     script = '. "%s/etc/setEntries" && setEntries "%s" %s' % (PROJECT, case_dir, args)
-    subprocess.run(["bash", "-c", script], check=True)
+    if subprocess.run(["bash", "-c", script]).returncode != 0:
+        fail("-set: %s (the message above names the entry)" % " ".join("%s %s" % tuple(kv) for kv in entries))
 
 
 def run_case(spec, n, solution, tolerance, work, threads, extra):
@@ -231,14 +232,22 @@ def main():
         resolutions = [int(n) for n in args.resolutions.split(",")] if args.resolutions else spec["resolutions"]
     except ValueError:
         fail("-resolutions: expected comma-separated whole numbers, got '%s'" % args.resolutions)
+    if any(n < 1 for n in resolutions):
+        fail("-resolutions: expected whole numbers >= 1 (particles across the length scale), got '%s'"
+             % args.resolutions)
+    if args.threads < 0:
+        fail("-threads: expected a number of threads >= 1 (0: as set), got %d" % args.threads)
     solutions = [os.path.abspath(s) for s in args.solutions.split(",")] if args.solutions else [None]
     for s in solutions:
         if s and not os.path.isfile(s):
             fail("-solutions: no file '%s'" % s)
     tolerances = args.tolerances.split(",") if args.tolerances else [None]
     work = os.path.abspath(args.work or os.path.join("errorVsTime", args.case))
-    os.makedirs(work, exist_ok=True)
-    os.makedirs(args.output, exist_ok=True)
+    for directory in (work, args.output):
+        try:
+            os.makedirs(directory, exist_ok=True)
+        except OSError as error:
+            fail("cannot write the directory %s: %s" % (directory, error.strerror or error))
 
     rows = []
     for solution in solutions:

@@ -53,6 +53,17 @@ import numpy as np
 G = 9.81
 
 
+def read_table(path, what):
+    """The rows of numbers of a function object's file, or the error that says which row is not."""
+    try:
+        return np.loadtxt(path, comments='#', ndmin=2)
+    except OSError as error:
+        sys.exit(f'mpsWaveAnalysis: cannot read the {what} file {path}: {error.strerror or error}')
+    except ValueError as error:
+        sys.exit(f'mpsWaveAnalysis: {path}: expected rows of numbers, one column per field of its header '
+                 f'({error}; rows counted from 0 after the comments)')
+
+
 def read_gauges(path):
     """Times, the gauges' x and their heights (one column per gauge) of a surfaceHeight.dat."""
     try:
@@ -67,7 +78,7 @@ def read_gauges(path):
             xs = np.array([float(x) for x in found])
     if xs is None:
         sys.exit(f'mpsWaveAnalysis: {path}: no gauge positions "y(x = ... m)" in its header')
-    data = np.loadtxt(path, comments='#', ndmin=2)
+    data = read_table(path, 'gauges')
     if data.shape[1] != len(xs) + 1:
         sys.exit(f'mpsWaveAnalysis: {path}: {data.shape[1] - 1} columns of heights for {len(xs)} gauges')
     return data[:, 0], xs, data[:, 1:]
@@ -180,10 +191,10 @@ def reflection(xs, etas, dt, depth, band):
 
 def overtopping_events(path, start, end, gap):
     """The window's mean discharge and the events of an overtopping.dat: (q, [(t0, t1, volume)])."""
-    try:
-        data = np.loadtxt(path, comments='#', ndmin=2)
-    except OSError as error:
-        sys.exit(f'mpsWaveAnalysis: cannot read the overtopping file {path}: {error.strerror}')
+    data = read_table(path, 'overtopping')
+    if data.shape[1] < 3:
+        sys.exit(f'mpsWaveAnalysis: {path}: {data.shape[1]} columns; expected those of the overtopping function '
+                 'object (Time, the volume of the step, the cumulative volume, ...)')
     t, volume = data[:, 0], data[:, 2]
     keep = (t >= start - 1e-9) & (t < end - 1e-9)
     if keep.sum() < 2:
@@ -250,6 +261,17 @@ def figures(output, xs, table, spectra, target, reflected):
                'reflection.png')
 
 
+def numbers(parser, name, text, count=None):
+    """The comma-separated numbers of an option, or its error."""
+    try:
+        values = [float(v) for v in text.split(',')]
+    except ValueError:
+        parser.error(f'argument {name}: expected comma-separated numbers, not {text!r}')
+    if count is not None and len(values) != count:
+        parser.error(f'argument {name}: expected {count} comma-separated numbers, not {text!r}')
+    return values
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(prog='mpsWaveAnalysis', description=__doc__.split('\n')[0])
     parser.add_argument('case', nargs='?', default='.')
@@ -269,6 +291,11 @@ def main(argv=None):
     args = parser.parse_args(argv)
     if args.caseOption:
         args.case = args.caseOption
+    for name, value, ok, expected in (('-depth', args.depth, lambda v: v > 0, 'a depth > 0 [m]'),
+                                      ('-gap', args.gap, lambda v: v > 0, 'a time > 0 [s]'),
+                                      ('-smooth', args.smooth, lambda v: v >= 0, 'a number of bins >= 1 (0: auto)')):
+        if value is not None and not (math.isfinite(value) and ok(value)):
+            parser.error(f'argument {name}: {value:g} is not {expected}')
 
     path = args.gauges or os.path.join(args.case, 'postProcessing', 'gauges', '0', 'surfaceHeight.dat')
     t, xs, heights = read_gauges(path)
@@ -285,7 +312,10 @@ def main(argv=None):
                  'expected gauges in the water (or a window, -start and -end, in which they are)')
     xs, heights = xs[~dry], heights[:, ~dry]
     output = args.output or os.path.join(args.case, 'postProcessing', 'waveAnalysis')
-    os.makedirs(output, exist_ok=True)
+    try:
+        os.makedirs(output, exist_ok=True)
+    except OSError as error:
+        sys.exit(f'mpsWaveAnalysis: cannot write the output directory {output}: {error.strerror or error}')
     means = heights.mean(axis=0)
     etas = (heights - means).T
 
@@ -305,7 +335,7 @@ def main(argv=None):
 
     reflected = None
     if args.reflection:
-        wanted = [float(x) for x in args.reflection.split(',')]
+        wanted = numbers(parser, '-reflection', args.reflection)
         picks = []
         for x in wanted:
             nearest = int(np.argmin(np.abs(xs - x)))
@@ -315,8 +345,13 @@ def main(argv=None):
         if len(set(picks)) < 2:
             sys.exit('mpsWaveAnalysis: -reflection needs two or more gauges')
         depth = args.depth if args.depth else float(np.mean(means[picks]))
+        if not depth > 0:
+            sys.exit(f'mpsWaveAnalysis: the gauges\' mean level, {depth:g} m, is no depth (the bed is not at y = 0?); '
+                     'give it with -depth H')
         if args.band:
-            band = [float(v) for v in args.band.split(',')]
+            band = numbers(parser, '-band', args.band, 2)
+            if not 0 < band[0] < band[1]:
+                parser.error(f'argument -band: expected FMIN,FMAX with 0 < FMIN < FMAX [Hz], not {args.band}')
         else:
             fp = 1.0 / table[picks[0]]['Tp']
             band = [0.5 * fp, 2.0 * fp]
