@@ -3,7 +3,8 @@
 #     badInput.sh TUTORIAL_DIR WORK_DIR [WAVE_TUTORIAL_DIR]
 # Each check edits (or deletes) one file of a fresh copy and greps the error message. With a wave
 # tutorial, also the entries the geometry contradicts: a wave maker's depth, a wave higher than the
-# water is deep, a gauge, a probe or a crest outside the domain, a damping zone beyond the water.
+# water is deep, a gauge, a probe or a crest outside the domain, a crest on no wall, a damping zone
+# beyond the water.
 set -uo pipefail
 tutorial=$1; work=$2; waveTutorial=${3:-}
 . "${MPS_PROJECT_DIR:?}/etc/bashrc"
@@ -90,6 +91,8 @@ if [ -n "$waveTutorial" ]; then
         "system/controlDict:[0-9]+:[0-9]+: keyword 'points', entry 2: \(1 9\) m is outside the domain box"
     expectError system/controlDict 's/^functions:/functions:\n  over:\n    type: overtopping\n    crest: [99, 0.3]/' \
         "system/controlDict:[0-9]+:[0-9]+: keyword 'crest': \(99 0.3\) m is outside the domain box"
+    expectError system/controlDict 's/^functions:/functions:\n  over:\n    type: overtopping\n    crest: [3, 0.3]/' \
+        "system/controlDict:[0-9]+:[0-9]+: keyword 'crest': \(3 0.3\) m is .* l0 from the nearest wall particle; the wall under it has its top particle at y = .*; expected the landward edge of a structure's crest"
     expectError constant/waveProperties 's/^  start: 4.0 /  start: 40 /; s/^  end: 5.5 /  end: 45 /' \
         "constant/waveProperties:[0-9]+:[0-9]+: keyword 'start': the damping zone \[40, 45\] m holds no water: the water spans x = .* m at the start"
 fi

@@ -108,6 +108,7 @@ TEST(overtopping, logFileHasHeaderAndRows)
     ASSERT_EQ(objects.size(), 2u);
     particles p = test::squareLattice(5, 5, l0);
     for (auto& x : p.position) x += vector(0.975, 0.31); // columns at x = 0.975 ... 1.015
+    p.append(vector(0.995, 0.295), particleType::wall, 1000, 0); // the crest's wall, half a spacing under it
     for (int step = 0; step <= 4; ++step)
     {
         for (auto& f : objects) f->execute(p, 0.05 * step, step ? 0.05 : 0.0);

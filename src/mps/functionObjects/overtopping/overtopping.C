@@ -3,6 +3,8 @@
 #include "io/dictionary.H"
 #include "parallel/byteBuffer.H"
 
+#include <cmath>
+#include <limits>
 #include <sstream>
 #include <yaml-cpp/yaml.h>
 
@@ -17,7 +19,7 @@ const functionObject::table::add<overtopping> registration("overtopping");
 overtopping::overtopping(const std::string& name, const dictionary& d, const functionObjectContext& context)
     : functionObject(name, d), crest_(d.get<vector>("crest")),
       sign_(d.getChoice("landward", {"right", "left"}, "right") == "right" ? 1 : -1),
-      particleVolume_(context.l0 * context.l0)
+      particleVolume_(context.l0 * context.l0), crestWhere_(d.where("crest")), l0_(context.l0)
 {
     if (const std::string outside = context.outsideDomain(crest_); !outside.empty())
         d.fail("crest", "keyword 'crest': " + outside + "; expected the crest of a wall inside it");
@@ -30,7 +32,7 @@ overtopping::overtopping(const std::string& name, const dictionary& d, const fun
 }
 
 overtopping::overtopping(const vector& crest, int landwardSign, scalar l0)
-    : functionObject("overtopping"), crest_(crest), sign_(landwardSign), particleVolume_(l0 * l0)
+    : functionObject("overtopping"), crest_(crest), sign_(landwardSign), particleVolume_(l0 * l0), l0_(l0)
 {
 }
 
@@ -48,6 +50,7 @@ void overtopping::update(particles& p, scalar, scalar)
     // Each rank follows the particles it owns. Over several ranks every rank then applies every
     // rank's changes, so that each holds the flags of every id, and a particle that moves to
     // another rank keeps its history there; a change is id * 4 + 2 (landward now) + 1 (counted now).
+    if (!started_) checkOnAWall(p);
     std::vector<std::int64_t> changes;
     for (std::size_t i = 0; i < p.owned(); ++i)
     {
@@ -87,6 +90,31 @@ void overtopping::update(particles& p, scalar, scalar)
         }
     }
     started_ = true;
+}
+
+void overtopping::checkOnAWall(const particles& p) const
+{
+    if (crestWhere_.empty()) return;
+    // The nearest wall particle, and the top of the wall within a spacing of the crest's x
+    scalar nearest2 = std::numeric_limits<scalar>::max(), top = -std::numeric_limits<scalar>::max();
+    for (std::size_t i = 0; i < p.owned(); ++i)
+    {
+        if (p.type[i] == particleType::fluid) continue;
+        nearest2 = std::min(nearest2, (p.position[i] - crest_).squaredNorm());
+        if (std::abs(p.position[i].x() - crest_.x()) <= l0_) top = std::max(top, p.position[i].y());
+    }
+    const scalar nearest = std::sqrt(comm().min(nearest2));
+    top = comm().max(top);
+    if (nearest <= l0_ * (1.0 + 1e-9)) return;
+    std::ostringstream s;
+    s << crestWhere_ << ": keyword 'crest': (" << crest_.x() << " " << crest_.y() << ") m is " << nearest / l0_
+      << " l0 from the nearest wall particle";
+    if (top > -std::numeric_limits<scalar>::max())
+        s << "; the wall under it has its top particle at y = " << top << " m (its face half a spacing above)";
+    else
+        s << "; no wall stands within a spacing of x = " << crest_.x() << " m";
+    s << "; expected the landward edge of a structure's crest, on its wall (system/particleDict)";
+    throw inputError(s.str());
 }
 
 void overtopping::writeRow(std::ostream& os, const particles&, scalar time)

@@ -54,10 +54,16 @@ private:
     bool landward(const vector& x) const { return sign_ * (x.x() - crest_.x()) > 0.0; }
     //- Grow the per-id flags to hold id
     void reserve(std::int64_t id);
+    //- At the first call: the crest on a wall (within a spacing of a wall particle; they stand half
+    //  a spacing inside the wall's faces), else an inputError at `crest`
+    void checkOnAWall(const particles& p) const;
 
     vector crest_;
     int sign_ = 1;
     scalar particleVolume_ = 0.0;
+    //- "file:line:column" of `crest` (empty: built without a dictionary, not checked)
+    std::string crestWhere_;
+    scalar l0_ = 0.0;
     //- Per particle id: 1 while landward of the crest; 1 once counted
     std::vector<std::uint8_t> wasLandward_, isCounted_;
     bool started_ = false;
