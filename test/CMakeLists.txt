@@ -265,6 +265,14 @@ regression_test(standingWave ${PROJECT_SOURCE_DIR}/benchmarks/standingWave.sh ${
   waveFlumeTutorial waveFlumeTutorial-a0.015)
 set_tests_properties(regression.standingWave PROPERTIES LABELS "regression;validation" TIMEOUT 3600
   ENVIRONMENT "MPS_PROJECT_DIR=${PROJECT_SOURCE_DIR};STANDING_WAVE_CHECK=0.02 0.02")
+# The wave scheme at other scales, its preset unchanged (benchmarks/flumeScales.sh; label
+# `validation`): the regular-wave flume at l0 = 0.02, 0.01 and 0.005 m, and a flume of h = 0.4 m,
+# T = 1.6 s at l0 = 0.02 and 0.01 m; the incident height at 2 L over [5 T, 8 T] within 5 % of the
+# wave asked and its period within 1 %. About 4, 15, 60 (on 2 ranks: 25), 20 and 80 minutes.
+foreach(setting l0-0.02 l0-0.01 l0-0.005 h0.4-T1.6 h0.4-T1.6-l0-0.01)
+  regression_test(flumeScales.${setting} ${PROJECT_SOURCE_DIR}/benchmarks/flumeScales.sh ${runs}/flumeScales.${setting} ${setting})
+  set_tests_properties(regression.flumeScales.${setting} PROPERTIES LABELS "regression;validation" TIMEOUT 7200)
+endforeach()
 # A solitary wave's run-up on a vertical wall in the laboratory (tutorials/solitaryRunup, the NOAA/NCTR
 # benchmark 3, case C: H/d = 0.70, it breaks on the slopes; label `validation`, about 25 minutes on
 # one core at its l0 = 0.02 m): the crest at the gauges of the flat part within 5 % of the measured
