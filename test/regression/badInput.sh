@@ -3,7 +3,7 @@
 #     badInput.sh TUTORIAL_DIR WORK_DIR [WAVE_TUTORIAL_DIR]
 # Each check edits (or deletes) one file of a fresh copy and greps the error message. With a wave
 # tutorial, also the entries the geometry contradicts: a wave maker's depth, a wave higher than the
-# water is deep, a gauge, a probe or a crest outside the domain, a crest on no wall, a damping zone
+# water is deep, a bed that ends short of where the paddle goes back to, a gauge, a probe or a crest outside the domain, a crest on no wall, a damping zone
 # beyond the water.
 set -uo pipefail
 tutorial=$1; work=$2; waveTutorial=${3:-}
@@ -79,8 +79,31 @@ expectGeneratorError()  # FILE SED_EXPR REGEX
 expectGeneratorError system/particleDict 's/^particleSpacing:.*/particleSpacing: 1e-7/' \
     "system/particleDict:[0-9]+:[0-9]+: keyword 'particleSpacing': 1e-07 m would make about [0-9.e+]+ particles, which need about [0-9.e+]+ GiB .* expected a spacing of at least"
 
+# The same, after edits of several files, the particles made after them: REGEX (FILE SED_EXPR)...
+expectErrorAfterEdits()
+{
+    local regex=$1; shift
+    local edits="$*"
+    rm -rf "$work"; mkdir -p "$(dirname "$work")"; cp -r "$tutorial" "$work"
+    (cd "$work" && ./Allclean > /dev/null) || { echo "FAIL: setup"; failures=$((failures+1)); return; }
+    while [ $# -ge 2 ]; do sed -i "$2" "$work/$1"; shift 2; done
+    mpsParticleGen -case "$work" > /dev/null || { echo "FAIL: mpsParticleGen after [$edits]"; failures=$((failures+1)); return; }
+    output=$(mpsOvertoppingFoam -case "$work" 2>&1); status=$?
+    if [ $status -ne 0 ] && grep -qE "$regex" <<< "$output"; then
+        echo "ok:   [$edits] -> $(grep -E "$regex" <<< "$output" | head -n 1)"
+    else
+        echo "FAIL: [$edits]: exit status $status, expected /$regex/ in:"; echo "$output" | tail -n 5
+        failures=$((failures+1))
+    fi
+}
+
 if [ -n "$waveTutorial" ]; then
     tutorial=$waveTutorial
+    # A bed that ends short of where the paddle goes back to (S/2 = 0.074 m behind the face)
+    expectErrorAfterEdits \
+        "constant/waveProperties:[0-9]+:[0-9]+: keyword 'paddle': the paddle 'paddle' goes back to x = -0.0[0-9]+ m at t = .* s \(its signal X = -0.0[0-9]+ m\), but the bed under the water ends at x = -0.0[0-9]+ m" \
+        system/particleDict 's/\[\[-0.3, 0.4\], \[-0.3, 0\]/[[-0.05, 0.4], [-0.05, 0]/' \
+        constant/waveProperties 's/^  waveHeight: 0.04 /  waveHeight: 0.15 /'
     expectError constant/waveProperties 's/^  waterDepth: 0.2 /  waterDepth: 0.3 /' \
         "constant/waveProperties:[0-9]+:[0-9]+: keyword 'waterDepth': 0.3 m, but the water in front of the paddle 'paddle' is 0.2 m deep"
     expectError constant/waveProperties 's/^  waveHeight: 0.04 /  waveHeight: 0.25 /' \

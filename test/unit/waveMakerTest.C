@@ -231,6 +231,45 @@ TEST(waveMaker, unknownPaddleRegionIsAnError)
     }
 }
 
+// The paddle's travel against the bed behind it: a bed that ends short of where the piston goes
+// back to is an error naming both; one that runs on past it passes, and the log gives the travel.
+TEST(waveMaker, bedBehindThePaddleIsCheckedAgainstItsTravel)
+{
+    const auto d = dictionary::parse(
+        "waveMaker: {type: piston, paddle: paddle, waveHeight: 0.03, wavePeriod: 1.0, waterDepth: 0.1, rampTime: 0}\n",
+        "waveProperties");
+    // S/2 of this wave: the face goes back to x = 0.025 - S/2
+    const double halfStroke = 0.5 * 0.03 / waveTheory::pistonTransfer(waveTheory::waveNumber(1.0, 0.1, g) * 0.1);
+    const auto withBedFrom = [](double start)
+    {
+        particles p = flume();
+        p.regionNames.push_back("bed");
+        std::int64_t id = std::int64_t(p.size());
+        for (double x = 0.075; x >= start; x -= 0.01) p.append(vector(x, -0.005), particleType::wall, id++, 2);
+        return p;
+    };
+    {
+        particles p = withBedFrom(0.025 - halfStroke - 0.02);
+        auto maker = waveMaker::New(d, {".", p, 0.0, g, 0.01, "0", 3.0});
+        EXPECT_NE(maker->description().find("over the run to 3 s its signal X goes from -"), std::string::npos)
+            << maker->description();
+    }
+    particles p = withBedFrom(0.025 - halfStroke + 0.02);
+    try
+    {
+        waveMaker::New(d, {".", p, 0.0, g, 0.01, "0", 3.0});
+        FAIL() << "no error";
+    }
+    catch (const inputError& e)
+    {
+        const std::string what = e.what();
+        EXPECT_NE(what.find("keyword 'paddle': the paddle 'paddle' goes back to x = "), std::string::npos) << what;
+        EXPECT_NE(what.find("but the bed under the water ends at x = "), std::string::npos) << what;
+    }
+    // Not checked without an end time (a unit's own flume), nor at a restart
+    EXPECT_NO_THROW(waveMaker::New(d, {".", p, 0.0, g, 0.01, "0"}));
+}
+
 TEST(dampingZone, smoothProfileAndImplicitRelaxation)
 {
     const absorptions::dampingZone zone(5.0, 7.0, 10.0);

@@ -97,7 +97,8 @@ mpsSolver::mpsSolver(const std::filesystem::path& caseDir, bool parallel) : case
     if (std::filesystem::exists(caseDir_ / "constant/waveProperties"))
     {
         const dictionary waves = dictionary::read(caseDir_, "constant/waveProperties");
-        waveMaker_ = waveMaker::New(waves, {caseDir_, particles_, time_, props_.g.norm(), disc_.l0, start->name});
+        waveMaker_ = waveMaker::New(
+            waves, {caseDir_, particles_, time_, props_.g.norm(), disc_.l0, start->name, control_.endTime});
         absorption_ = absorption::New(waves);
         if (absorption_ && time_ == 0.0)
         {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
 #include <sstream>
 
@@ -18,6 +19,7 @@ std::unique_ptr<waveMaker> waveMaker::New(const dictionary& waveProperties, cons
     auto maker = table::New(d.get<std::string>("type"), d, "type", d, c);
     d.checkUnknownKeys();
     maker->checkAgainstTheWater(d, c);
+    maker->checkTheBedBehind(d, c);
     const std::string file = c.startName + "/uniform/waveMaker";
     const bool restart = std::filesystem::exists(c.caseDir / file);
     const dictionary state = restart ? dictionary::read(c.caseDir, file) : dictionary::parse("{}", file);
@@ -72,17 +74,7 @@ void waveMaker::checkAgainstTheWater(const dictionary& d, const context& c) cons
     // a spacing above its highest
     if (c.time > 0.0) return;
     const scalar face = faceX(c.p);
-    scalar bottom = std::numeric_limits<scalar>::max(), top = -bottom;
-    for (std::size_t i = 0; i < c.p.size(); ++i)
-    {
-        if (c.p.type[i] != particleType::fluid) continue;
-        const vector& x = c.p.position[i];
-        if (x.x() < face || x.x() > face + 3.0 * c.l0) continue;
-        bottom = std::min(bottom, x.y());
-        top = std::max(top, x.y());
-    }
-    bottom = -comm_.max(-bottom);
-    top = comm_.max(top);
+    const auto [bottom, top] = waterAtThePaddle(c.p, c.l0);
     std::ostringstream s;
     if (top < bottom)
     {
@@ -102,9 +94,81 @@ void waveMaker::checkAgainstTheWater(const dictionary& d, const context& c) cons
     }
 }
 
+std::pair<scalar, scalar> waveMaker::waterAtThePaddle(const particles& p, scalar l0) const
+{
+    const scalar face = faceX(p);
+    scalar bottom = std::numeric_limits<scalar>::max(), top = -bottom;
+    for (std::size_t i = 0; i < p.size(); ++i)
+    {
+        if (p.type[i] != particleType::fluid) continue;
+        const vector& x = p.position[i];
+        if (x.x() < face || x.x() > face + 3.0 * l0) continue;
+        bottom = std::min(bottom, x.y());
+        top = std::max(top, x.y());
+    }
+    return {-comm_.max(-bottom), comm_.max(top)};
+}
+
+void waveMaker::checkTheBedBehind(const dictionary& d, const context& c)
+{
+    if (c.time > 0.0 || !(c.endTime > c.time)) return;
+    // The signal every millisecond: 400 samples in the shortest period of a sea to 2.5 fp at Tp = 1 s
+    const std::size_t samples = std::clamp<std::size_t>(std::size_t(c.endTime / 1e-3), 1000, 2000000);
+    scalar back = 0.0, tBack = 0.0, forth = 0.0, tForth = 0.0;
+    for (std::size_t k = 0; k <= samples; ++k)
+    {
+        const scalar t = c.endTime * scalar(k) / scalar(samples), X = signal_->value(t);
+        if (X < back) back = X, tBack = t;
+        if (X > forth) forth = X, tForth = t;
+    }
+    std::ostringstream s;
+    s << "; over the run to " << c.endTime << " s its signal X goes from " << back << " m (t = " << tBack << " s) to "
+      << forth << " m (t = " << tForth << " s)" << (absorber_ ? " before the absorption's correction" : "");
+    travel_ = s.str();
+
+    // The paddle's lowest point on its face, where it is when the signal is furthest back
+    const auto [bottom, top] = waterAtThePaddle(c.p, c.l0);
+    if (top < bottom) return; // no water at the paddle: checkAgainstTheWater has said so where it can
+    const scalar face = faceX(c.p);
+    vector lowest(face, std::numeric_limits<scalar>::max());
+    for (std::size_t i = 0; i < c.p.size(); ++i)
+        if (c.p.region[i] == region_ && c.p.type[i] == particleType::wall && c.p.position[i].x() > face - 0.5 * c.l0)
+            lowest.y() = std::min(lowest.y(), c.p.position[i].y());
+    const scalar rearmost = position(restPosition(lowest, 0.0), tBack).x();
+    // (Before the particles are distributed this rank holds them all.) The bed under the water: the top row of the
+    // other walls, within 1.5 l0 under the lowest water at the paddle, followed back from the face while it has no gap
+    std::vector<scalar> bed;
+    for (std::size_t i = 0; i < c.p.size(); ++i)
+    {
+        const vector& x = c.p.position[i];
+        if (c.p.region[i] != region_ && c.p.type[i] == particleType::wall && x.y() < bottom
+            && x.y() >= bottom - 1.5 * c.l0 && x.x() <= face + c.l0)
+            bed.push_back(x.x());
+    }
+    std::sort(bed.begin(), bed.end(), std::greater<>());
+    if (bed.empty() || bed.front() < face - 1.5 * c.l0) return; // no bed under the paddle: a case of its own
+    scalar end = bed.front();
+    for (const scalar x : bed)
+    {
+        if (end - x > 1.5 * c.l0) break;
+        end = x;
+    }
+    if (back < 0.0 && rearmost < end)
+    {
+        s.str("");
+        s << "keyword 'paddle': the paddle '" << paddle_ << "' goes back to x = " << rearmost << " m at t = " << tBack
+          << " s (its signal X = " << back << " m), but the bed under the water ends at x = " << end
+          << " m (its wall particles below y = " << bottom << " m behind the face at x = " << face
+          << " m); expected the bed to run on behind the paddle past where it goes back to (lengthen it in "
+             "system/particleDict, or end the run before t = "
+          << tBack << " s)";
+        d.fail("paddle", s.str());
+    }
+}
+
 std::string waveMaker::description() const
 {
-    return "paddle '" + paddle_ + "', " + motion_ + (absorber_ ? "; " + absorber_->text() : std::string());
+    return "paddle '" + paddle_ + "', " + motion_ + travel_ + (absorber_ ? "; " + absorber_->text() : std::string());
 }
 
 std::string waveMaker::state() const
@@ -143,8 +207,8 @@ void waveMaker::readRestPositions(const dictionary& d, const particles& p)
     const auto points = d.get<std::vector<vector>>("points");
     d.checkUnknownKeys();
     if (points.size() != ids.size())
-        d.fail("points", "keyword 'points': " + std::to_string(points.size()) + " points for " + std::to_string(ids.size())
-                             + " ids; expected one rest position for each id");
+        d.fail("points", "keyword 'points': " + std::to_string(points.size()) + " points for "
+                             + std::to_string(ids.size()) + " ids; expected one rest position for each id");
     restPosition_.clear();
     for (std::size_t k = 0; k < ids.size(); ++k) restPosition_[std::int64_t(ids[k])] = points[k];
     for (std::size_t i = 0; i < p.size(); ++i)

@@ -33,6 +33,7 @@ Description
 #include <optional>
 #include <string>
 #include <unordered_map>
+#include <utility>
 
 namespace mps
 {
@@ -52,6 +53,9 @@ public:
         //- The particle spacing [m], and the name of the starting time's directory
         scalar l0;
         std::string startName;
+        //- The run's end [s]: over [time, endTime] the paddle's travel is checked against the bed
+        //  behind it (not checked when it is not after `time`)
+        scalar endTime = 0.0;
     };
 
     static constexpr const char* familyName = "wave maker";
@@ -125,10 +129,18 @@ private:
     //- The entries the water contradicts are errors: waterDepth against the water in front of the
     //  paddle (at a fresh start), a wave height not less than the depth
     void checkAgainstTheWater(const dictionary& d, const context& c) const;
+    //- At a fresh start, the paddle's travel over the run (for the log) and an error when its face
+    //  goes back past the end of the bed under the water
+    void checkTheBedBehind(const dictionary& d, const context& c);
+    //- The lowest and highest fluid particle within 3 l0 in front of the paddle's face (lowest >
+    //  highest when there is none)
+    std::pair<scalar, scalar> waterAtThePaddle(const particles& p, scalar l0) const;
     //- The front of the paddle (its largest x) in p
     scalar faceX(const particles& p) const;
 
     std::string paddle_;
+    //- "; over the run ..." for the log: where the signal takes the paddle
+    std::string travel_;
     std::int32_t region_;
     std::unordered_map<std::int64_t, vector> restPosition_;
     parallel::communicator comm_ = parallel::communicator::self();
