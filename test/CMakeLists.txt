@@ -71,6 +71,11 @@ add_test(NAME unit.modelTable
 set_tests_properties(unit.modelTable PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "PASS \\(modelTable\\)"
   FAIL_REGULAR_EXPRESSION "FAIL")
 
+# The project speaks of itself alone: no word for a sitting of work, no issue by number, no file outside the
+# repository in any tracked file (test/regression/selfContained.sh)
+add_test(NAME unit.selfContained COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/selfContained.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(unit.selfContained PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "PASS \\(selfContained\\)")
+
 # mpsWaveAnalysis (applications/utilities/mpsWaveAnalysis): on the regular record above it finds R =
 # 0.3 within 0.02; on synthetic JONSWAP seas with and without a reflected sea of R = 0.4 it finds R,
 # the incident Hm0, each gauge's Hm0 and H1/3 as linear theory has them (test/regression/waveAnalysisCheck.py).
