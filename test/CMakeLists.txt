@@ -76,6 +76,13 @@ set_tests_properties(unit.modelTable PROPERTIES LABELS unit PASS_REGULAR_EXPRESS
 add_test(NAME unit.selfContained COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/regression/selfContained.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(unit.selfContained PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "PASS \\(selfContained\\)")
 
+# The option lists in the dictionaries' comments (`type: plain  # plain | corrected | ...`) name what
+# the solver takes: a family's registered models, or the `valid:` of a value it refuses
+add_test(NAME unit.dictionaryComments
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/regression/dictionaryComments.py
+    $<TARGET_FILE:mpsOvertoppingFoam> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/runs/dictionaryComments)
+set_tests_properties(unit.dictionaryComments PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "PASS \\(dictionaryComments\\)")
+
 # mpsWaveAnalysis (applications/utilities/mpsWaveAnalysis): on the regular record above it finds R =
 # 0.3 within 0.02; on synthetic JONSWAP seas with and without a reflected sea of R = 0.4 it finds R,
 # the incident Hm0, each gauge's Hm0 and H1/3 as linear theory has them (test/regression/waveAnalysisCheck.py).
