@@ -374,7 +374,12 @@ def main(argv=None):
 
     if args.overtopping is not None:
         path = args.overtopping or os.path.join(args.case, 'postProcessing', 'overtopping', '0', 'overtopping.dat')
-        gap = args.gap if args.gap else 0.5 * table[0]['Tz']
+        # Half the first gauge's mean period (Tz, else Tp): a quiet gap that long ends an event
+        periods = [table[0][key] for key in ('Tz', 'Tp') if math.isfinite(table[0][key])]
+        gap = args.gap if args.gap else 0.5 * periods[0] if periods else None
+        if gap is None:
+            sys.exit(f'mpsWaveAnalysis: no waves at the first gauge (x = {xs[0]:g} m) over [{args.start:g}, '
+                     f'{args.end:g}) s to take the overtopping events\' gap from; give it with -gap G [s]')
         q, first, last, events = overtopping_events(path, args.start, args.end, gap)
         hm0, source = ((4 * math.sqrt(m0_incident), 'incident') if reflected is not None
                        else (table[0]['Hm0'], f'at x = {xs[0]:g} m'))
