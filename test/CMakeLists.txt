@@ -123,6 +123,11 @@ endfunction()
 tutorial_test(damBreak damBreak front
   COMMAND damBreakFront ${runs}/damBreak ${CMAKE_CURRENT_SOURCE_DIR}/data/koshizuka_oka_1996_front.csv 0.175 0.10)
 tutorial_test(hydrostatic hydrostatic pressure COMMAND hydrostaticPressure ${runs}/hydrostatic 1.0 0.05)
+# The force on the tank's right wall (the forces function object) against rho g h^2 / 2, and its
+# moment about the wall's foot against -rho g h^3 / 6, each a mean over [0.5, 2] s within 5 %
+regression_test(hydrostatic.wallForce /usr/bin/python3 ${scripts}/wallForce.py ${runs}/hydrostatic wallForce
+  0.5 2.0 306.5625 0.05 -25.546875)
+set_tests_properties(regression.hydrostatic.wallForce PROPERTIES FIXTURES_REQUIRED hydrostatic)
 
 # Over several MPI ranks (doc/parallel.md): the dam break and the hydrostatic tank on 1, 2 and 4 ranks
 # (4 oversubscribe 2 cores) against the serial runs above, at every written time: every particle

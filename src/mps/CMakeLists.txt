@@ -41,6 +41,7 @@ add_library(mpsCore
   functionObjects/waveGauges/waveGauges.C
   functionObjects/pressureProbes/pressureProbes.C
   functionObjects/runUp/runUp.C
+  functionObjects/forces/forces.C
   functionObjects/energy/energy.C
   functionObjects/incompressibility/incompressibility.C
   pressure/poissonSystem.C

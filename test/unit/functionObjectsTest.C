@@ -2,11 +2,13 @@
 // restart history; wave gauge height; pressure probes; incompressibility error and water volume;
 // mechanical energy and where it changes.
 #include "functionObjects/energy/energy.H"
+#include "functionObjects/forces/forces.H"
 #include "functionObjects/incompressibility/incompressibility.H"
 #include "functionObjects/overtopping/overtopping.H"
 #include "functionObjects/pressureProbes/pressureProbes.H"
 #include "functionObjects/runUp/runUp.H"
 #include "functionObjects/waveGauges/waveGauges.H"
+#include "generation/particleGenerator/particleGenerator.H"
 #include "inputErrorOf.H"
 #include "io/dictionary.H"
 #include "testLattice.H"
@@ -401,4 +403,82 @@ TEST(runUp, logsAndSummarisesAndNamesABadRegion)
                                 {dir, "0", l0, 2.1 * l0});
         });
     EXPECT_NE(distance.find("expected a length"), std::string::npos) << distance;
+}
+
+namespace
+{
+const char* const tankDict = "particleSpacing: 0.01\n"
+                             "fluid:\n  - {name: water, type: box, min: [0, 0], max: [0.5, 0.25]}\n"
+                             "walls:\n  - {name: tank, type: polyline, solid: right,"
+                             " points: [[0, 0.35], [0, 0], [0.5, 0], [0.5, 0.35]]}\n";
+
+//- The particles mpsParticleGen makes of a particleDict, every particle at the hydrostatic pressure
+//  of still water up to y = h (rho = 1000, g = 9.81), none below zero
+particles hydrostaticParticles(const std::string& name, const std::string& particleDict, double h)
+{
+    const auto dir = std::filesystem::temp_directory_path() / ("mpsForcesTest." + name);
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir / "system");
+    std::ofstream(dir / "system/particleDict") << particleDict;
+    particleFileInfo info;
+    particles p = particleGenerator(dir).generate(info);
+    for (std::size_t i = 0; i < p.size(); ++i) p.pressure[i] = std::max(0.0, 1000.0 * 9.81 * (h - p.position[i].y()));
+    return p;
+}
+} // namespace
+
+// The tank of tutorials/hydrostatic (still water h = 0.25 m, every particle at its hydrostatic
+// pressure): on its right wall (a box around it) the face particles' pressure integrated is
+// rho g h^2 / 2 to 0.2 %: along the wall the midpoint rule of a linear pressure is exact, and only the
+// particle at the corner with the bed, whose normal leans 13 degrees, is off (it also gives the wall
+// a vertical force of 1.8 % of the horizontal). The moment about the wall's foot is -rho g h^3 / 6;
+// the bed's face carries the weight of the water over it.
+TEST(forces, tankWallAndBedCarryTheHydrostaticLoad)
+{
+    const double h = 0.25;
+    const particles p = hydrostaticParticles("tank", tankDict, h);
+    const int tank = p.regionIndex("tank");
+    const double exact = 1000.0 * 9.81 * h * h / 2.0;
+    const auto wall = functionObjects::forces::faces(p, tank, l0, vector(0.45, 0.0), vector(1.0, 1.0));
+    EXPECT_EQ(wall.size(), 37u); // the face column, y = 0.005 to 0.345, and the top of the wall
+    const auto f = functionObjects::forces::integrate(p, wall, l0, vector(0.5, 0.0));
+    EXPECT_NEAR(f.Fx, exact, 0.003 * exact);
+    EXPECT_NEAR(f.Fy, 0.0, 0.02 * exact);
+    const double moment = -1000.0 * 9.81 * h * h * h / 6.0;
+    EXPECT_NEAR(f.M, moment, 0.01 * std::abs(moment));
+    // The bed away from the corners: its face row at y = -0.005, n = +y exactly
+    const auto bed = functionObjects::forces::faces(p, tank, l0, vector(0.05, -1.0), vector(0.45, 0.0));
+    EXPECT_EQ(bed.size(), 40u);
+    const auto b = functionObjects::forces::integrate(p, bed, l0, vector::Zero());
+    EXPECT_NEAR(b.Fy, -1000.0 * 9.81 * (h + 0.005) * 0.4, 1e-9 * exact);
+    EXPECT_NEAR(b.Fx, 0.0, 1e-9 * exact);
+}
+
+// Logged with its header, summarised with its largest values; a region that is not a wall, or a
+// box with no face in it, is an error at 'wall'.
+TEST(forces, logsSummarisesAndNamesABadRegion)
+{
+    const auto dir = std::filesystem::temp_directory_path() / "mpsFunctionObjectsTest.forces";
+    std::filesystem::remove_all(dir);
+    const auto controlDict = dictionary::parse(
+        "functions:\n  wallForce: {type: forces, wall: tank, box: {min: [0.45, 0], max: [1, 1]}}\n"
+        "  bad: {type: forces, wall: water}\n"
+        "  empty: {type: forces, wall: tank, box: {min: [5, 5], max: [6, 6]}}\n",
+        "system/controlDict");
+    auto objects = functionObject::New(controlDict, {dir, "0", l0, 2.1 * l0});
+    ASSERT_EQ(objects.size(), 3u);
+    particles p = hydrostaticParticles("log", tankDict, 0.25);
+    objects[0]->execute(p, 0.0, 0.0);
+    const std::vector<double> row = lastRow(dir / "postProcessing/wallForce/0/forces.dat");
+    ASSERT_EQ(row.size(), 4u);
+    const auto faces = functionObjects::forces::faces(p, p.regionIndex("tank"), l0, vector(0.45, 0), vector(1, 1));
+    const auto f = functionObjects::forces::integrate(p, faces, l0, vector::Zero());
+    EXPECT_NEAR(row[1], f.Fx, 1e-4);
+    EXPECT_NEAR(row[3], f.M, 1e-4);
+    EXPECT_NE(objects[0]->summary().find("largest Fx 305.95"), std::string::npos) << objects[0]->summary();
+    const std::string bad = test::inputErrorOf([&] { objects[1]->execute(p, 0.0, 0.0); });
+    EXPECT_NE(bad.find("system/controlDict:3:"), std::string::npos) << bad;
+    EXPECT_NE(bad.find("'water' is not a wall region"), std::string::npos) << bad;
+    const std::string empty = test::inputErrorOf([&] { objects[2]->execute(p, 0.0, 0.0); });
+    EXPECT_NE(empty.find("has no face particle in the box"), std::string::npos) << empty;
 }
