@@ -13,6 +13,8 @@ A JONSWAP sea (Hm0 = 0.05 m, Tp = 1.2 s, gamma 3.3, in 0.2 m of water; 200 compo
 2. without it: each gauge's Hm0 within 1 % of 0.05 m, and H1/3 by zero down-crossing within 10 % of
    Hm0 (a narrow-band sea: H1/3 is about 0.95 Hm0); and the same with every tenth row 0.3 steps late
    (interpolated onto the even grid): Hm0 within 1 %;
+   the spectral periods Tm-1,0, Tm01 and Tm02 of each gauge within 0.5 % of the components' own
+   moments over the same band, and the incident Tm-1,0 of the reflected sea within 1 %;
 3. an overtopping record of three events (2, 5 and 1 l/m, the second spread over 0.3 s) beside the
    reflected sea: q, the number of events and the largest volume exactly, and q / sqrt(g Hm0^3) of
    the incident Hm0.
@@ -112,6 +114,13 @@ def main():
     for row, value in zip(rows, expected):
         check(f'Hm0 at x = {row[0]:g} m [m]', row[2], value, 0.01 * value)
     check('peak frequency [Hz]', 1 / rows[0, 3], 1 / TP, 3.5 * df * 1.001)
+    # The incident sea's spectral periods over the band against the components' own moments
+    f, a, _, _ = sea()
+    inside = (f >= 0.4) & (f <= 2.6)
+    m = {n: np.sum(f[inside] ** n * 0.5 * a[inside] ** 2) for n in (-1, 0, 1, 2)}
+    tm10 = m[-1] / m[0]
+    incident = re.search(r'Tm-1,0_I = ([0-9.]+) s', text)
+    check('incident Tm-1,0 [s]', float(incident.group(1)) if incident else math.nan, tm10, 0.01 * tm10)
     for name in ('waveStatistics.png', 'spectra.png', 'reflection.png'):
         present = os.path.exists(os.path.join(case, 'postProcessing', 'waveAnalysis', name))
         check(f'{name} written', float(present), 1.0, 0.0)
@@ -139,9 +148,17 @@ def main():
     case = os.path.join(work, 'incident')
     write_record(os.path.join(case, 'postProcessing', 'gauges', '0', 'surfaceHeight.dat'), 0.0)
     _, rows = analyse(tool, case, [])
+    f, a, _, _ = sea()
+    fp = 1 / rows[0, 3]
+    inside = (f >= 0.5 * fp) & (f <= 2 * fp)
+    m = {n: np.sum(f[inside] ** n * 0.5 * a[inside] ** 2) for n in (-1, 0, 1, 2)}
     for row in rows:
         check(f'Hm0 at x = {row[0]:g} m [m]', row[2], HM0, 0.01 * HM0)
         check(f'H1/3 / Hm0 at x = {row[0]:g} m', row[5] / row[2], 0.95, 0.095)
+        # Over the default band, [0.5, 2] fp: the components' moments on the same bins
+        for column, name, value in ((8, 'Tm-1,0', m[-1] / m[0]), (9, 'Tm01', m[0] / m[1]),
+                                    (10, 'Tm02', math.sqrt(m[0] / m[2]))):
+            check(f'{name} at x = {row[0]:g} m [s]', row[column], value, 0.005 * value)
     case = os.path.join(work, 'offGrid')
     write_record(os.path.join(case, 'postProcessing', 'gauges', '0', 'surfaceHeight.dat'), 0.0, jitter=0.3)
     _, rows = analyse(tool, case, [])

@@ -16,7 +16,9 @@ CASE/postProcessing/waveAnalysis):
                             surface), Tp (the peak of the spectrum smoothed over N bins; default
                             the odd number of bins nearest a tenth of the raw peak frequency),
                             and by zero down-crossing the number of waves, H1/3 (the mean of the
-                            highest third), Hmax and the mean period Tz; the PNG draws them along x
+                            highest third), Hmax and the mean period Tz, and the spectral periods
+                            Tm-1,0 = m-1/m0 (EurOtop's), Tm01 = m0/m1 and Tm02 = sqrt(m0/m2) over the
+                            band (below); the PNG draws them along x
   spectra.png               the spectrum of each gauge (the periodogram smoothed over N bins), with
                             the target spectrum drawn over it: FILE of rows `f S` [Hz] [m^2/Hz]
                             (default CASE/postProcessing/waveMaker/targetSpectrum.dat, which the
@@ -28,8 +30,9 @@ CASE/postProcessing/waveAnalysis):
                             mean level, the bed being at y = 0 in the tutorials); frequencies where
                             the gauges cannot tell the two apart (the least-squares matrix's
                             condition number over 10, e.g. two gauges half a wavelength apart) are
-                            left out. Hm0 of each, and R = sqrt(m0_R / m0_I), over the band
-                            (default [0.5, 2] fp, fp from the first of these gauges; -band in Hz)
+                            left out. Hm0 of each, R = sqrt(m0_R / m0_I) and the incident Tm-1,0,
+                            over the band (default [0.5, 2] fp, fp from the first of these gauges,
+                            or of all gauges without -reflection; -band in Hz)
 
   overtopping.dat           with -overtopping: the overtopping function object's volume (FILE,
                             default CASE/postProcessing/overtopping/0/overtopping.dat) over the
@@ -38,7 +41,8 @@ CASE/postProcessing/waveAnalysis):
                             gauge's Tz: about one a wave) with their volumes, the largest; and
                             against the sea, Hm0 the incident one with -reflection (else the first
                             gauge's): q / sqrt(g Hm0^3), and with -freeboard Rc / Hm0 (EurOtop's
-                            dimensionless discharge and freeboard)
+                            dimensionless discharge and freeboard); Tm-1,0 of the same sea, EurOtop's
+                            Lm-1,0 = g Tm-1,0^2 / (2 pi) and the steepness s_m-1,0 = Hm0 / Lm-1,0
 
 It prints the tables too. numpy's FFT; matplotlib for the figures.
 """
@@ -155,6 +159,17 @@ def statistics(t, eta, dt, bins):
         'Hmax': float(heights.max()) if len(heights) else math.nan,
         'Tz': float(np.mean(periods)) if len(periods) else math.nan,
     }, (f, density)
+
+
+def spectral_periods(f, density, band):
+    """EurOtop's Tm-1,0 = m-1 / m0 and the mean periods Tm01 = m0 / m1, Tm02 = sqrt(m0 / m2) of a
+    spectrum over the band [Hz] (its moments m_n = sum f^n S df over the band's bins)"""
+    inside = (f >= band[0]) & (f <= band[1]) & (f > 0)
+    if not inside.any():
+        return {'Tm-1,0': math.nan, 'Tm01': math.nan, 'Tm02': math.nan}
+    fb, sb = f[inside], density[inside]
+    m = {n: float(np.sum(fb ** n * sb)) for n in (-1, 0, 1, 2)}
+    return {'Tm-1,0': m[-1] / m[0], 'Tm01': m[0] / m[1], 'Tm02': math.sqrt(m[0] / m[2])}
 
 
 def wave_number(f, depth):
@@ -324,11 +339,30 @@ def main(argv=None):
         row, smoothed_spectrum = statistics(t, eta, dt, args.smooth)
         table.append(row)
         spectra.append(smoothed_spectrum)
-    header = '# x [m]\tmean level [m]\tHm0 [m]\tTp [s]\twaves\tH1/3 [m]\tHmax [m]\tTz [s]'
-    lines = [f'# Wave statistics over [{t[0]:g}, {t[-1]:g}] s ({path})', header]
+    # The band of the spectral periods and of the reflection analysis: -band, else [0.5, 2] fp of the
+    # first gauge analysed (the first of -reflection's, with it)
+    if args.band:
+        band = numbers(parser, '-band', args.band, 2)
+        if not 0 < band[0] < band[1]:
+            parser.error(f'argument -band: expected FMIN,FMAX with 0 < FMIN < FMAX [Hz], not {args.band}')
+    else:
+        first = 0
+        if args.reflection:
+            wanted = numbers(parser, '-reflection', args.reflection)
+            first = int(np.argmin(np.abs(xs - wanted[0])))
+        fp = 1.0 / table[first]['Tp']
+        band = [0.5 * fp, 2.0 * fp]
+    for eta, row in zip(etas, table):
+        f, density, _ = spectrum(eta, dt)
+        row.update(spectral_periods(f, density, band))
+    header = ('# x [m]\tmean level [m]\tHm0 [m]\tTp [s]\twaves\tH1/3 [m]\tHmax [m]\tTz [s]'
+              '\tTm-1,0 [s]\tTm01 [s]\tTm02 [s]')
+    lines = [f'# Wave statistics over [{t[0]:g}, {t[-1]:g}] s ({path}); the spectral periods over '
+             f'[{band[0]:.4f}, {band[1]:.4f}] Hz', header]
     for x, mean, row in zip(xs, means, table):
         lines.append(f"{x:g}\t{mean:.6f}\t{row['Hm0']:.6f}\t{row['Tp']:.4f}\t{row['waves']}\t"
-                     f"{row['H1/3']:.6f}\t{row['Hmax']:.6f}\t{row['Tz']:.4f}")
+                     f"{row['H1/3']:.6f}\t{row['Hmax']:.6f}\t{row['Tz']:.4f}\t{row['Tm-1,0']:.4f}\t"
+                     f"{row['Tm01']:.4f}\t{row['Tm02']:.4f}")
     with open(os.path.join(output, 'waveStatistics.dat'), 'w') as f:
         f.write('\n'.join(lines) + '\n')
     print('\n'.join(lines))
@@ -348,24 +382,18 @@ def main(argv=None):
         if not depth > 0:
             sys.exit(f'mpsWaveAnalysis: the gauges\' mean level, {depth:g} m, is no depth (the bed is not at y = 0?); '
                      'give it with -depth H')
-        if args.band:
-            band = numbers(parser, '-band', args.band, 2)
-            if not 0 < band[0] < band[1]:
-                parser.error(f'argument -band: expected FMIN,FMAX with 0 < FMIN < FMAX [Hz], not {args.band}')
-        else:
-            fp = 1.0 / table[picks[0]]['Tp']
-            band = [0.5 * fp, 2.0 * fp]
         reflected, left_out = reflection(xs[picks], etas[picks], dt, depth, band)
         if len(reflected) == 0:
             sys.exit(f'mpsWaveAnalysis: no frequency of the band [{band[0]:g}, {band[1]:g}] Hz that the gauges '
                      'can separate')
         df = 1.0 / (len(t) * dt)
         m0_incident, m0_reflected = reflected[:, 1].sum() * df, reflected[:, 2].sum() * df
+        tm10_incident = float(np.sum(reflected[:, 1] / reflected[:, 0]) * df / m0_incident)
         summary = (f'# Incident and reflected waves (Mansard & Funke 1980) at x = '
                    f'{", ".join("%g" % xs[p] for p in picks)} m, depth {depth:.4f} m, band '
                    f'[{band[0]:.4f}, {band[1]:.4f}] Hz ({len(left_out)} frequencies left out)\n'
                    f'# Hm0_I = {4 * math.sqrt(m0_incident):.6f} m, Hm0_R = {4 * math.sqrt(m0_reflected):.6f} m, '
-                   f'R = {math.sqrt(m0_reflected / m0_incident):.4f}\n'
+                   f'R = {math.sqrt(m0_reflected / m0_incident):.4f}, Tm-1,0_I = {tm10_incident:.4f} s\n'
                    '# f [Hz]\tS_I [m^2/Hz]\tS_R [m^2/Hz]\n')
         with open(os.path.join(output, 'reflection.dat'), 'w') as f:
             f.write(summary)
@@ -381,14 +409,17 @@ def main(argv=None):
             sys.exit(f'mpsWaveAnalysis: no waves at the first gauge (x = {xs[0]:g} m) over [{args.start:g}, '
                      f'{args.end:g}) s to take the overtopping events\' gap from; give it with -gap G [s]')
         q, first, last, events = overtopping_events(path, args.start, args.end, gap)
-        hm0, source = ((4 * math.sqrt(m0_incident), 'incident') if reflected is not None
-                       else (table[0]['Hm0'], f'at x = {xs[0]:g} m'))
+        hm0, tm10, source = ((4 * math.sqrt(m0_incident), tm10_incident, 'incident') if reflected is not None
+                             else (table[0]['Hm0'], table[0]['Tm-1,0'], f'at x = {xs[0]:g} m'))
+        wavelength = G * tm10 ** 2 / (2.0 * math.pi)  # EurOtop's deep-water Lm-1,0
         volumes = [v for _, _, v in events]
         summary = (f'# Overtopping over [{first:g}, {last:g}] s ({path}): q = {q:.6g} m^2/s = {1000 * q:.4g} l/s per m; '
                    f'{len(events)} events (separated by {gap:.3g} s or more), the largest '
                    f'{max(volumes) if volumes else 0.0:.6g} m^2 = {1000 * max(volumes) if volumes else 0.0:.4g} l/m\n'
                    f'# Hm0 = {hm0:.6f} m ({source}): q / sqrt(g Hm0^3) = {q / math.sqrt(G * hm0 ** 3):.4g}'
                    + (f', Rc / Hm0 = {args.freeboard / hm0:.4g}' if args.freeboard else '') + '\n'
+                   f'# Tm-1,0 = {tm10:.4f} s ({source}): Lm-1,0 = g Tm-1,0^2 / (2 pi) = {wavelength:.4f} m, '
+                   f's_m-1,0 = Hm0 / Lm-1,0 = {hm0 / wavelength:.4g}\n'
                    '# start [s]\tend [s]\tvolume [m^2]\n')
         with open(os.path.join(output, 'overtopping.dat'), 'w') as f:
             f.write(summary)
