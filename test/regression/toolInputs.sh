@@ -31,7 +31,7 @@ import math
 print('# Time y(x = 1 m) [m] y(x = 2 m) [m]')
 for i in range(400): t = i * 0.01; print(t, 0.2 + 0.01 * math.sin(6.283 * t), 0.2 + 0.01 * math.cos(6.283 * t))"; }
 
-expect "cannot read the gauges file .*surfaceHeight.dat" mpsWaveAnalysis -case "$work/none"
+expect "no wave-gauge record in .*postProcessing/NAME/TIME/surfaceHeight.dat.*give it with -gauges FILE" mpsWaveAnalysis -case "$work/none"
 printf 'garbage\n' > $gauges
 expect "surfaceHeight.dat: no gauge positions" mpsWaveAnalysis .
 printf '# Time y(x = 1 m) [m]\n0 abc\n1 2\n' > $gauges
@@ -47,12 +47,15 @@ expect "no gauge at x = 3 m" mpsWaveAnalysis . -reflection 1,3
 expect "argument -band: expected 2 comma-separated numbers" mpsWaveAnalysis . -reflection 1,2 -band 5
 expect "argument -band: expected FMIN,FMAX with 0 < FMIN < FMAX" mpsWaveAnalysis . -reflection 1,2 -band 5,1
 expect "argument -gap: -1 is not a time > 0" mpsWaveAnalysis . -overtopping -gap -1
-expect "cannot read the overtopping file .*overtopping.dat" mpsWaveAnalysis . -overtopping
+expect "no overtopping record in .*give it with -overtopping FILE" mpsWaveAnalysis . -overtopping
 printf 'x\n' > $overtopping
 expect "overtopping.dat: expected rows of numbers" mpsWaveAnalysis . -overtopping
 printf '0 1\n' > $overtopping
 expect "overtopping.dat: 2 columns" mpsWaveAnalysis . -overtopping
 expect "cannot write the output directory" mpsWaveAnalysis . -output /proc/none
+mkdir -p postProcessing/moreGauges/0 && cp $gauges postProcessing/moreGauges/0/
+expect "2 wave-gauge records in .*: gauges, moreGauges; choose one with -gauges" mpsWaveAnalysis .
+rm -r postProcessing/moreGauges
 table | sed 's/^\([0-9.]\+\) .*/\1 nan nan/' > $gauges
 expect "every gauge is dry at some sample" mpsWaveAnalysis .
 

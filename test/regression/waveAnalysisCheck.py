@@ -18,6 +18,8 @@ A JONSWAP sea (Hm0 = 0.05 m, Tp = 1.2 s, gamma 3.3, in 0.2 m of water; 200 compo
 3. an overtopping record of three events (2, 5 and 1 l/m, the second spread over 0.3 s) beside the
    reflected sea: q, the number of events and the largest volume exactly, and q / sqrt(g Hm0^3) of
    the incident Hm0.
+4. a restarted run's records (two time folders that overlap, under other names than `gauges` and
+   `overtopping`): the same Hm0 as the record whole, and each event once.
 Prints each check and PASS or FAIL; exits 1 on a failure.
 """
 import math
@@ -164,6 +166,36 @@ def main():
     _, rows = analyse(tool, case, [])
     for row in rows:
         check(f'Hm0 at x = {row[0]:g} m, rows off the grid [m]', row[2], HM0, 0.01 * HM0)
+    # A restarted run: the record in two time folders, the first running on 5 s past the second's
+    # start (the restart took over from its time at 50 s), under a name that is not `gauges`, and the
+    # overtopping record likewise: analysed whole, as the single record is
+    whole = os.path.join(work, 'incident', 'postProcessing', 'gauges', '0', 'surfaceHeight.dat')
+    lines = open(whole).readlines()
+    header = [l for l in lines if l.startswith('#')]
+    data = np.loadtxt(whole, comments='#')
+    case = os.path.join(work, 'restarted')
+    for folder, rows in (('0', data[data[:, 0] < 55.0]), ('50', data[data[:, 0] >= 50.0 - 1e-9])):
+        path = os.path.join(case, 'postProcessing', 'seaGauges', folder, 'surfaceHeight.dat')
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        with open(path, 'w') as out:
+            out.writelines(header)
+            np.savetxt(out, rows, fmt='%.10g', delimiter='\t')
+    t = 0.01 * np.arange(9600)
+    volume = 0.002 * (t >= 10.0) + 0.003 * (t >= 60.0)
+    for folder, keep in (('0', t < 55.0), ('50', t >= 50.0 - 1e-9)):
+        path = os.path.join(case, 'postProcessing', 'overtopped', folder, 'overtopping.dat')
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        with open(path, 'w') as out:
+            out.write('# Time [s]\trate [m^2/s]\tvolume [m^2]\tparticles [-]\n')
+            np.savetxt(out, np.column_stack([t[keep], 0 * t[keep], volume[keep], volume[keep] / 1e-4]), fmt='%.10g',
+                       delimiter='\t')
+    text, joined_rows = analyse(tool, case, ['-overtopping', '-gap', '1'])
+    _, whole_rows = analyse(tool, os.path.join(work, 'incident'), [])
+    for row, reference in zip(joined_rows, whole_rows):
+        check(f'Hm0 at x = {row[0]:g} m, two time folders [m]', row[2], reference[2], 1e-9)
+    events = re.search(r'; ([0-9]+) events', text)
+    check('overtopping events, two time folders', float(events.group(1)) if events else math.nan, 2.0, 0.0)
+
     # A gauge dry at the start (NaN, as a gauge on a dry bed reads) is left out and named; the
     # others keep their sea state
     case = os.path.join(work, 'dryGauge')

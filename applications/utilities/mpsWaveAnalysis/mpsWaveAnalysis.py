@@ -6,8 +6,10 @@ and reflected waves.
                     [-depth H] [-band FMIN,FMAX] [-smooth N] [-target FILE] [-output DIR]
                     [-overtopping [FILE]] [-gap G] [-freeboard RC]
 
-Reads the surface heights of the waveGauges function object (FILE, default
-CASE/postProcessing/gauges/0/surfaceHeight.dat; the gauges' x from its header) over [T0, T1)
+Reads the surface heights of the case's waveGauges function object, whatever its name (FILE, a
+file or a folder postProcessing/NAME; default the one postProcessing/NAME/TIME/surfaceHeight.dat
+record of the case, the time folders of a restarted run joined, each taking over from its first
+time; the gauges' x from its header) over [T0, T1)
 (default: all of it; a whole number of wave periods, or of the sea's repeat time, keeps the spectral
 lines in their bins), each gauge about its mean level over the window, and writes to DIR (default
 CASE/postProcessing/waveAnalysis):
@@ -35,7 +37,8 @@ CASE/postProcessing/waveAnalysis):
                             or of all gauges without -reflection; -band in Hz)
 
   overtopping.dat           with -overtopping: the overtopping function object's volume (FILE,
-                            default CASE/postProcessing/overtopping/0/overtopping.dat) over the
+                            default the case's one overtopping.dat record, found and joined as the
+                            gauges' are) over the
                             window: the mean discharge q [m^2/s, l/s per m], the overtopping events
                             (volume counted with no gap of G s or more, default half the first
                             gauge's Tz: about one a wave) with their volumes, the largest; and
@@ -85,6 +88,71 @@ def read_gauges(path):
     data = read_table(path, 'gauges')
     if data.shape[1] != len(xs) + 1:
         sys.exit(f'mpsWaveAnalysis: {path}: {data.shape[1] - 1} columns of heights for {len(xs)} gauges')
+    return data[:, 0], xs, data[:, 1:]
+
+
+def record_files(case, source, file_name, what, option):
+    """The files of one function object's record, one per time folder in time order: the files of
+    SOURCE when it is a file or a folder (postProcessing/NAME), else of the case's one function
+    object that writes `file_name` (its type's file: surfaceHeight.dat for waveGauges,
+    overtopping.dat for overtopping), whatever its name."""
+    def time_folders(folder):
+        names = []
+        for entry in os.listdir(folder):
+            try:
+                float(entry)
+            except ValueError:
+                continue
+            if os.path.isfile(os.path.join(folder, entry, file_name)):
+                names.append(entry)
+        return [os.path.join(folder, entry, file_name) for entry in sorted(names, key=float)]
+
+    if source and not os.path.isdir(source):
+        return [source]
+    if source:
+        files = time_folders(source)
+        if not files:
+            sys.exit(f'mpsWaveAnalysis: {source}: no time folder with a {file_name}')
+        return files
+    base = os.path.join(case, 'postProcessing')
+    found = {}
+    if os.path.isdir(base):
+        for name in sorted(os.listdir(base)):
+            if os.path.isdir(os.path.join(base, name)):
+                files = time_folders(os.path.join(base, name))
+                if files:
+                    found[name] = files
+    if not found:
+        sys.exit(f'mpsWaveAnalysis: no {what} record in {base} (postProcessing/NAME/TIME/{file_name}); '
+                 f'give it with {option} FILE')
+    if len(found) > 1:
+        sys.exit(f'mpsWaveAnalysis: {len(found)} {what} records in {base}: {", ".join(found)}; choose one with '
+                 f'{option} {os.path.join(base, next(iter(found)))}')
+    return next(iter(found.values()))
+
+
+def joined(parts):
+    """The rows (time first) of a record's time folders as one: a restart's folder takes over from its
+    first time, so the rows of the folders before it from that time on are dropped."""
+    kept = []
+    for k, rows in enumerate(parts):
+        if k + 1 < len(parts) and len(parts[k + 1]):
+            rows = rows[rows[:, 0] < parts[k + 1][0, 0] - 1e-9]
+        kept.append(rows)
+    return np.vstack(kept)
+
+
+def read_gauges_record(files):
+    """Times, the gauges' x and their heights of a waveGauges record (its time folders joined)."""
+    parts, xs = [], None
+    for path in files:
+        t, x, heights = read_gauges(path)
+        if xs is not None and (len(x) != len(xs) or np.any(np.abs(x - xs) > 1e-9)):
+            sys.exit(f'mpsWaveAnalysis: {path}: other gauges than {files[0]} has; expected the time folders of one '
+                     'record')
+        xs = x
+        parts.append(np.column_stack([t, heights]))
+    data = joined(parts)
     return data[:, 0], xs, data[:, 1:]
 
 
@@ -204,9 +272,10 @@ def reflection(xs, etas, dt, depth, band):
     return np.array(rows).reshape(-1, 3), left_out
 
 
-def overtopping_events(path, start, end, gap):
-    """The window's mean discharge and the events of an overtopping.dat: (q, [(t0, t1, volume)])."""
-    data = read_table(path, 'overtopping')
+def overtopping_events(files, path, start, end, gap):
+    """The window's mean discharge and the events of an overtopping record (the overtopping.dat of
+    each time folder, joined): (q, [(t0, t1, volume)])."""
+    data = joined([read_table(f, 'overtopping') for f in files])
     if data.shape[1] < 3:
         sys.exit(f'mpsWaveAnalysis: {path}: {data.shape[1]} columns; expected those of the overtopping function '
                  'object (Time, the volume of the step, the cumulative volume, ...)')
@@ -312,8 +381,9 @@ def main(argv=None):
         if value is not None and not (math.isfinite(value) and ok(value)):
             parser.error(f'argument {name}: {value:g} is not {expected}')
 
-    path = args.gauges or os.path.join(args.case, 'postProcessing', 'gauges', '0', 'surfaceHeight.dat')
-    t, xs, heights = read_gauges(path)
+    files = record_files(args.case, args.gauges, 'surfaceHeight.dat', 'wave-gauge', '-gauges')
+    path = files[0] if len(files) == 1 else f'{files[0]} and {len(files) - 1} later time folder(s)'
+    t, xs, heights = read_gauges_record(files)
     t, heights, dt = window(t, heights, args.start, args.end, path)
     # A gauge dry at some sample (no water under it: NaN) has no sea state: left out, and said
     dry = ~np.isfinite(heights).all(axis=0)
@@ -401,14 +471,15 @@ def main(argv=None):
         print(summary.rstrip('\n').split('\n# f')[0])
 
     if args.overtopping is not None:
-        path = args.overtopping or os.path.join(args.case, 'postProcessing', 'overtopping', '0', 'overtopping.dat')
+        files = record_files(args.case, args.overtopping, 'overtopping.dat', 'overtopping', '-overtopping')
+        path = files[0] if len(files) == 1 else f'{files[0]} and {len(files) - 1} later time folder(s)'
         # Half the first gauge's mean period (Tz, else Tp): a quiet gap that long ends an event
         periods = [table[0][key] for key in ('Tz', 'Tp') if math.isfinite(table[0][key])]
         gap = args.gap if args.gap else 0.5 * periods[0] if periods else None
         if gap is None:
             sys.exit(f'mpsWaveAnalysis: no waves at the first gauge (x = {xs[0]:g} m) over [{args.start:g}, '
                      f'{args.end:g}) s to take the overtopping events\' gap from; give it with -gap G [s]')
-        q, first, last, events = overtopping_events(path, args.start, args.end, gap)
+        q, first, last, events = overtopping_events(files, path, args.start, args.end, gap)
         hm0, tm10, source = ((4 * math.sqrt(m0_incident), tm10_incident, 'incident') if reflected is not None
                              else (table[0]['Hm0'], table[0]['Tm-1,0'], f'at x = {xs[0]:g} m'))
         wavelength = G * tm10 ** 2 / (2.0 * math.pi)  # EurOtop's deep-water Lm-1,0
