@@ -328,6 +328,16 @@ tutorial_test(absorbingPaddleOff absorbingPaddle reflects OVERRIDES waveProperti
   reflected 0.5)
 set_tests_properties(regression.absorbingPaddle.run regression.absorbingPaddle.absorbs
   regression.absorbingPaddleOff.run regression.absorbingPaddleOff.reflects PROPERTIES LABELS "regression;validation")
+# The case doc/ownFlume.md builds (tutorials/caissonBreakwater): to 1 s in the default run (its
+# analysis and figures made), and whole (label `validation`, about 25 minutes on two cores): the
+# incident Hm0 of the reflection analysis over [6, 30] s within 10 % of the sea asked.
+tutorial_test(caissonBreakwaterShort caissonBreakwater made OVERRIDES endTime 1 -- 0.2 1
+  COMMAND sh -c "test -s ${runs}/caissonBreakwaterShort/postProcessing/waveAnalysis/overtopping.dat && test -s ${runs}/caissonBreakwaterShort/figures/snapshot.png")
+tutorial_test(caissonBreakwater caissonBreakwater seaState
+  COMMAND /usr/bin/python3 ${scripts}/seaState.py ${runs}/caissonBreakwater 0.6 0.05 0.10 incident)
+set_tests_properties(regression.caissonBreakwater.run regression.caissonBreakwater.seaState
+  PROPERTIES LABELS "regression;validation")
+set_tests_properties(regression.caissonBreakwater.run PROPERTIES TIMEOUT 3600)
 # Mean overtopping discharge (tutorials/irregularOvertopping, label `validation`, three runs of about
 # 15 minutes): an irregular sea (JONSWAP Hm0 0.04 m, Tp 1 s) on a vertical wall at Rc = 0.01, 0.02 and
 # 0.03 m; q / sqrt(g Hm0^3) over one repetition of the sea within a factor 3 of EurOtop 2018 eq. 7.1
