@@ -220,7 +220,11 @@ done
 # nu_f [m^2/s] (-filterNU: -filter1e-4 ...), or without it (-noFilter),
 # or with the walls in its fit at the mirrored velocity (-slipWalls) or at the particle's own
 # (-zeroGradientWalls), the mixed source's density feedback at another time scale tau [s]
-# (-mixedTimeScaleTAU: -mixedTimeScale1 ...)
+# (-mixedTimeScaleTAU: -mixedTimeScale1 ...); and each other part of the scheme changed alone: the
+# pressure step on the predicted positions (-predicted), the minimum-pressure gradient
+# (-minimumPressure), the MPS divergence in the source with the filter kept (-mpsDivergence), the
+# collision distance D l0 (-collisionD), no compressibility (-incompressible), the Laplacian's
+# radius R l0 (-laplacianRadiusR)
 emptyCell() { echo "s/^  beta: 0.97/  beta: 0.97\\n  dirichlet: emptyCell\\n  cellSize: $1/"; }
 standardDivergence='s/^  divergence: corrected .*/  divergence: standard/'
 defect() { echo "s/^  clipNegativePressure: true/  defectCorrections: $1\\n  clipNegativePressure: true/"; }
@@ -240,7 +244,7 @@ regularisation:\
 biLaplacian() { echo "s/^  viscosity: 1e-3 .*/  viscosity: ${1:-1e-3}\\n  power: 2/"; }
 for prefix in "" stillWater-; do
     a=$([ -z "$prefix" ] && echo 0.02 || echo 0)
-    for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0 -pairSum -negativePressureKept -defect0 -defect1 -defect2 -defect4 -pairSum-defect2 -standardDivergence -leastSquares -leastSquares-defect0 -filter1e-4 -filter3e-4 -filter2e-3 -filter3e-3 -noFilter -slipWalls -zeroGradientWalls -biLaplacian -biLaplacian1e-4 -biLaplacian3e-4 -noShift -beta0.90 -inward -mixedTimeScale0.3 -mixedTimeScale1 -mixedTimeScale3 -shift0.02 -shift0.05 -shift0.2; do
+    for option in "" -emptyCell -emptyCell1.5 -emptyCell2 -release0.98 -release0.99 -release1.0 -pairSum -negativePressureKept -defect0 -defect1 -defect2 -defect4 -pairSum-defect2 -standardDivergence -leastSquares -leastSquares-defect0 -filter1e-4 -filter3e-4 -filter2e-3 -filter3e-3 -noFilter -slipWalls -zeroGradientWalls -biLaplacian -biLaplacian1e-4 -biLaplacian3e-4 -noShift -beta0.90 -inward -mixedTimeScale0.3 -mixedTimeScale1 -mixedTimeScale3 -shift0.02 -shift0.05 -shift0.2 -predicted -minimumPressure -mpsDivergence -collision0.7 -collision0.95 -incompressible -laplacianRadius2.1; do
         for velocity in "" -correctVelocity; do
             solver=""
             case $option in
@@ -259,6 +263,12 @@ for prefix in "" stillWater-; do
                 -leastSquares-defect*) edit="$leastSquares; $(defect "${option#-leastSquares-defect}")" solver=$gmres ;;
                 -release*) edit="s/^  beta: 0.97/  beta: 0.97\\n  release: ${option#-release}/" ;;
                 -pairSum) edit="s/^  type: corrected .*/  type: pairSum/" ;;
+                -minimumPressure) edit="s/^  type: corrected .*/  type: minimumPressure/" ;;
+                -predicted) edit="s/^  configuration: startOfStep .*/  configuration: predicted/" ;;
+                -mpsDivergence) edit=$standardDivergence ;;
+                -collision*) edit="s/distance: 0.85,/distance: ${option#-collision},/" ;;
+                -incompressible) edit="s/^  compressibility: 0.45e-9 .*/  compressibility: 0/" ;;
+                -laplacianRadius*) edit="s/^  laplacian: 3.1\$/  laplacian: ${option#-laplacianRadius}/" ;;
                 -negativePressureKept) edit="s/clipNegativePressure: true/clipNegativePressure: false/" ;;
                 -pairSum-defect*) edit="s/^  type: corrected .*/  type: pairSum/; $(defect "${option#-pairSum-defect}")" ;;
                 -standardDivergence) edit="$standardDivergence; $noFilter" ;;
