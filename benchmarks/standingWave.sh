@@ -51,6 +51,9 @@ PY
             s/^    x: \[.*/    x: [$gauges]/" "$dir/system/controlDict"
     printf '  energy:\n    type: energy\n    byClass: true\n    writeControl: timeStep\n    writeInterval: 10\n' \
         >> "$dir/system/controlDict"
+    # The force on the tank's end wall at x = 1.2 m (test/regression/standingWaveForce.py)
+    printf '  wallForce:\n    type: forces\n    wall: tank\n    box: {min: [1.15, 0], max: [1.3, 0.5]}\n    writeControl: timeStep\n    writeInterval: 10\n' \
+        >> "$dir/system/controlDict"
     [ -z "$3" ] || sed -i "$3" "$dir/system/mpsSchemes"
     [ -z "$4" ] || sed -i "$4" "$dir/system/controlDict"
     [ -z "${5:-}" ] || sed -i "$5" "$dir/system/mpsSolution"

@@ -281,7 +281,14 @@ set_tests_properties(regression.solitaryWave0.3.run regression.solitaryWave0.1.r
 regression_test(standingWave ${PROJECT_SOURCE_DIR}/benchmarks/standingWave.sh ${runs}/standingWave
   waveFlumeTutorial waveFlumeTutorial-a0.015)
 set_tests_properties(regression.standingWave PROPERTIES LABELS "regression;validation" TIMEOUT 3600
-  ENVIRONMENT "MPS_PROJECT_DIR=${PROJECT_SOURCE_DIR};STANDING_WAVE_CHECK=0.02 0.02")
+  ENVIRONMENT "MPS_PROJECT_DIR=${PROJECT_SOURCE_DIR};STANDING_WAVE_CHECK=0.02 0.02" FIXTURES_SETUP standingWave)
+# Its force on the tank's end wall (the forces function object) against linear theory: the first
+# harmonic per metre of the surface mode within 5 % of rho g tanh(kh) / k; the mean is printed
+# against rho g h^2 / 2 (test/regression/standingWaveForce.py)
+regression_test(standingWave.wallForce /usr/bin/python3 ${scripts}/standingWaveForce.py
+  ${runs}/standingWave/waveFlumeTutorial 0.05)
+set_tests_properties(regression.standingWave.wallForce PROPERTIES LABELS "regression;validation"
+  FIXTURES_REQUIRED standingWave)
 # The wave scheme at other scales, its preset unchanged (benchmarks/flumeScales.sh; label
 # `validation`): the regular-wave flume at l0 = 0.02, 0.01 and 0.005 m, and a flume of h = 0.4 m,
 # T = 1.6 s at l0 = 0.02 and 0.01 m; the incident height at 2 L over [5 T, 8 T] within 5 % of the

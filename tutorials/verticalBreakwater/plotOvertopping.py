@@ -3,11 +3,13 @@
 
     plotOvertopping.py [--snapshots T...] -- VARIANT...
 
-Reads cases/<variant>/postProcessing/{gauges,overtopping}/0/*.dat and the particle CSV files
-cases/<variant>/<T>/particles.csv (mpsParticlesToCsv), and writes into figures/:
-    waterLevelAndOvertopping.png   water level seaward of the wall, cumulative overtopping volume
+Reads cases/<variant>/postProcessing/{gauges,overtopping,wallForce}/0/*.dat and the particle CSV
+files cases/<variant>/<T>/particles.csv (mpsParticlesToCsv), and writes into figures/:
+    waterLevelAndOvertopping.png   water level seaward of the wall, cumulative overtopping volume,
+                                   the horizontal force of the water on the wall
     snapshots.png                  particles coloured by surface layer and spray at the chosen times
-    summary.dat                    peak water level, overtopping volume and their differences
+    summary.dat                    peak water level, overtopping volume, largest horizontal force
+                                   on the wall, and the differences
 """
 import argparse
 import csv
@@ -44,7 +46,7 @@ def main():
     args = parser.parse_args()
     os.makedirs("figures", exist_ok=True)
 
-    fig, (level_ax, volume_ax) = plt.subplots(2, 1, figsize=(8, 6), sharex=True)
+    fig, (level_ax, volume_ax, force_ax) = plt.subplots(3, 1, figsize=(8, 8), sharex=True)
     summary = []
     for v in args.variants:
         base = os.path.join("cases", v, "postProcessing")
@@ -54,22 +56,33 @@ def main():
         label = LABELS.get(v, v)
         level_ax.plot(gauges[0], gauges[wall], lw=1, label=label)
         volume_ax.plot(over[0], [1e3 * x for x in over[2]], lw=1.5, label=label)
+        force_file = os.path.join(base, "wallForce", "0", "forces.dat")
+        largest = float("nan")
+        if os.path.exists(force_file):
+            _, force = read_table(force_file)
+            force_ax.plot(force[0], force[1], lw=0.8, label=label)
+            largest = max(force[1])
         finite = [y for y in gauges[wall] if not math.isnan(y)]
-        summary.append((v, header[wall], max(finite) if finite else float("nan"), over[2][-1], int(over[3][-1])))
+        summary.append((v, header[wall], max(finite) if finite else float("nan"), over[2][-1], int(over[3][-1]),
+                        largest))
     level_ax.set_ylabel("water level seaward of the wall, y [m]")
     level_ax.legend(loc="upper left", fontsize=8)
     level_ax.grid(alpha=0.3)
-    volume_ax.set_xlabel("t [s]")
     volume_ax.set_ylabel("cumulative overtopping [L/m]")
     volume_ax.legend(loc="upper left", fontsize=8)
     volume_ax.grid(alpha=0.3)
+    force_ax.set_xlabel("t [s]")
+    force_ax.set_ylabel("horizontal force on the wall [N/m]")
+    force_ax.legend(loc="upper left", fontsize=8)
+    force_ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig(os.path.join("figures", "waterLevelAndOvertopping.png"), dpi=120)
 
     with open(os.path.join("figures", "summary.dat"), "w") as f:
-        f.write("# variant\tgauge\tpeak water level [m]\tovertopping volume [m^2]\tparticles [-]\n")
+        f.write("# variant\tgauge\tpeak water level [m]\tovertopping volume [m^2]\tparticles [-]"
+                "\tlargest Fx on the wall [N/m]\n")
         for row in summary:
-            f.write("%s\t%s\t%.4f\t%.6g\t%d\n" % row)
+            f.write("%s\t%s\t%.4f\t%.6g\t%d\t%.1f\n" % row)
         if len(summary) == 2 and summary[0][3] > 0:
             f.write("# difference (%s - %s) / %s: peak level %+.1f %%, overtopping volume %+.1f %%\n" % (
                 summary[1][0], summary[0][0], summary[0][0],
