@@ -11,7 +11,7 @@
 # l0 = 0.02 and 0.01 m). MPS_RANKS=N runs each over N MPI ranks (else one core,
 # OMP_NUM_THREADS=1 unless set). Exits 1 when a setting is off by more than 5 % in height or 1 %
 # in period. Cost on one core: l0-0.02 about 3 min, l0-0.01 15, l0-0.005 about an hour,
-# h0.4-T1.6 15, h0.4-T1.6-l0-0.01 over an hour.
+# h0.4-T1.6 15, h0.4-T1.6-l0-0.01 about an hour and a half (59 500 particles).
 set -uo pipefail
 project=$(cd "$(dirname "$0")/.." && pwd)
 work=${1:-run/flumeScales}; shift || true
