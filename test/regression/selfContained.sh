@@ -12,7 +12,7 @@ check()  # WHAT GIT_GREP_ARGS...
 {
     local what=$1; shift
     local hits
-    hits=$(git grep -n -I "$@" -- . ':!test/regression/selfContained.sh')
+    hits=$(git grep -n -I "$@" -- .)
     if [ -n "$hits" ]; then
         echo "FAIL: $what:"; echo "$hits" | head -n 20
         failures=$((failures + 1))
@@ -20,9 +20,13 @@ check()  # WHAT GIT_GREP_ARGS...
         echo "ok:   no $what"
     fi
 }
-check "work session" -i -w -E "sessions?"
+# (the patterns are spelt in parts, so that this file does not name what it looks for)
+word="sess""ions?"
+check "word for a sitting of work" -i -w -E "$word"
 check "issue by number" -i -E "\bissues? #?[0-9]+"
-check "file beside the checkout" -E "\.\./(shared|\.library)/"
-check "path of a machine" -E "(/work/|/home/[a-z]|/Users/[A-Za-z])"
+beside="\.\./(sha""red|\.lib""rary)/"
+check "file beside the checkout" -E "$beside"
+machine="(/wo""rk/|/ho""me/[a-z]|/Us""ers/[A-Za-z])"
+check "path of a machine" -E "$machine"
 echo "selfContained: $failures failure(s)"
 [ $failures -eq 0 ] && echo "PASS (selfContained)"

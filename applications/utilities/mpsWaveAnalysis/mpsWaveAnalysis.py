@@ -411,15 +411,13 @@ def main(argv=None):
         spectra.append(smoothed_spectrum)
     # The band of the spectral periods and of the reflection analysis: -band, else [0.5, 2] fp of the
     # first gauge analysed (the first of -reflection's, with it)
+    wanted = numbers(parser, '-reflection', args.reflection) if args.reflection else []
     if args.band:
         band = numbers(parser, '-band', args.band, 2)
         if not 0 < band[0] < band[1]:
             parser.error(f'argument -band: expected FMIN,FMAX with 0 < FMIN < FMAX [Hz], not {args.band}')
     else:
-        first = 0
-        if args.reflection:
-            wanted = numbers(parser, '-reflection', args.reflection)
-            first = int(np.argmin(np.abs(xs - wanted[0])))
+        first = int(np.argmin(np.abs(xs - wanted[0]))) if wanted else 0
         fp = 1.0 / table[first]['Tp']
         band = [0.5 * fp, 2.0 * fp]
     for eta, row in zip(etas, table):
@@ -439,7 +437,6 @@ def main(argv=None):
 
     reflected = None
     if args.reflection:
-        wanted = numbers(parser, '-reflection', args.reflection)
         picks = []
         for x in wanted:
             nearest = int(np.argmin(np.abs(xs - x)))

@@ -142,14 +142,7 @@ void forces::writeRow(std::ostream& os, const particles& p, scalar time)
     {
         // The faces from every rank's walls (a rank's own block has walls cut at its edges)
         const particles solids = solidsOfAllRanks(p);
-        const std::int32_t region = solids.regionIndex(wall_);
-        bool isWall = false;
-        for (std::size_t i = 0; i < solids.size() && region >= 0 && !isWall; ++i)
-            isWall = solids.type[i] == particleType::wall && solids.region[i] == region;
-        if (!isWall)
-            throw inputError(wallLocation_ + ": keyword 'wall': '" + wall_
-                             + "' is not a wall region of the particles (system/particleDict); the regions are:"
-                             + p.regionList());
+        const std::int32_t region = wallRegion(solids, wall_, wallLocation_);
         faces_ = faces(solids, region, l0_, boxMin_, boxMax_);
         if (faces_->empty())
             throw inputError(wallLocation_ + ": keyword 'wall': the wall region '" + wall_ + "' has no face particle"

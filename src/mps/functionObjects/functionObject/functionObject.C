@@ -101,4 +101,17 @@ std::string functionObjectContext::outsideDomain(const vector& x, bool alongXOnl
     return s.str();
 }
 
+std::int32_t functionObject::wallRegion(const particles& p, const std::string& name, const std::string& location)
+{
+    const std::int32_t region = p.regionIndex(name);
+    bool isWall = false;
+    for (std::size_t i = 0; i < p.size() && region >= 0 && !isWall; ++i)
+        isWall = p.type[i] == particleType::wall && p.region[i] == region;
+    if (!isWall)
+        throw inputError(location + ": keyword 'wall': '" + name
+                         + "' is not a wall region of the particles (system/particleDict); the regions are:"
+                         + p.regionList());
+    return region;
+}
+
 } // namespace mps

@@ -118,6 +118,10 @@ protected:
     //- The ranks of the run
     const parallel::communicator& comm() const { return comm_; }
 
+    //- The index among p.regionNames of the wall region `name` (its `wall` entry at `location`),
+    //  or the input error that lists the regions
+    static std::int32_t wallRegion(const particles& p, const std::string& name, const std::string& location);
+
 private:
     bool due(scalar time);
 

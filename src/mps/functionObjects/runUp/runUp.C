@@ -88,22 +88,9 @@ runUp::point runUp::measure(const particles& p, int region, scalar l0, scalar di
     return highest;
 }
 
-int runUp::regionOf(const particles& p)
-{
-    const std::int32_t region = p.regionIndex(wall_);
-    bool isWall = false;
-    for (std::size_t i = 0; i < p.size() && region >= 0 && !isWall; ++i)
-        isWall = p.type[i] == particleType::wall && p.region[i] == region;
-    if (!isWall)
-        throw inputError(wallLocation_ + ": keyword 'wall': '" + wall_
-                         + "' is not a wall region of the particles (system/particleDict); the regions are:"
-                         + p.regionList());
-    return region;
-}
-
 void runUp::writeRow(std::ostream& os, const particles& p, scalar time)
 {
-    if (region_ < 0) region_ = regionOf(p);
+    if (region_ < 0) region_ = wallRegion(p, wall_, wallLocation_);
     const point r = measure(p, region_, l0_, distance_, gap_);
     if (r.y > highest_)
     {

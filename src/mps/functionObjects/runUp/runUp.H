@@ -56,9 +56,6 @@ protected:
     void writeRow(std::ostream& os, const particles& p, scalar time) override;
 
 private:
-    //- The index of the wall region among p.regionNames (an input error if it is not one)
-    int regionOf(const particles& p);
-
     std::string wall_;
     //- Where the `wall` entry is, for an error found when the particles are known
     std::string wallLocation_;
